@@ -1,0 +1,19 @@
+//! The geometry base every stage builds on: validated point clouds, closed triangle meshes,
+//! convex hulls, mass properties and the 3-D Delaunay tetrahedralization.
+//!
+//! One scalar type for the whole crate: [`Real`] (`f64`), metres.
+
+mod mass_properties;
+mod point_cloud;
+mod tri_mesh;
+
+pub use mass_properties::{MassProperties, principal_axes};
+pub use point_cloud::{CloudError, PointCloud};
+pub use tri_mesh::{MeshTopology, TriMesh};
+
+/// The scalar type of all geometry in graspd.
+pub type Real = f64;
+/// A point in the frame of the input cloud, metres.
+pub type Point = nalgebra::Point3<Real>;
+/// A vector in the frame of the input cloud.
+pub type Vector = nalgebra::Vector3<Real>;

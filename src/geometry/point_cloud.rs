@@ -1,0 +1,157 @@
+//! A validated point cloud: finite, non-empty, optionally with one unit normal per point.
+
+use super::{Point, Real, Vector};
+
+/// Why a set of raw points is not a usable [`PointCloud`].
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CloudError {
+    /// No points at all, or none left after dropping non-finite ones.
+    #[error("the cloud is empty ({dropped} non-finite points dropped)")]
+    Empty { dropped: usize },
+    /// `normals` was given but does not have one entry per point.
+    #[error("{normals} normals given for {points} points")]
+    NormalCountMismatch { points: usize, normals: usize },
+}
+
+/// A cloud of finite points in metres, in the sensor's (or world) frame.
+///
+/// Built once at the edge by [`PointCloud::new`]; inner stages can rely on every coordinate
+/// being finite, the cloud being non-empty, and `normals` (when present) being finite unit
+/// vectors, one per point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointCloud {
+    points: Vec<Point>,
+    normals: Option<Vec<Vector>>,
+    /// How many raw points were dropped because a coordinate was NaN or infinite.
+    dropped_non_finite: usize,
+}
+
+impl PointCloud {
+    /// Validates raw points (and optional normals, one per point).
+    ///
+    /// Points with a non-finite coordinate are dropped and counted (organised clouds from
+    /// depth cameras mark missing returns with NaN). A normal that is non-finite or of zero
+    /// length invalidates the normals of the whole cloud: they are then discarded, as a
+    /// partial set of normals is of no use to later stages.
+    pub fn new(raw_points: Vec<Point>, raw_normals: Option<Vec<Vector>>) -> Result<Self, CloudError> {
+        if let Some(normals) = &raw_normals {
+            if normals.len() != raw_points.len() {
+                return Err(CloudError::NormalCountMismatch {
+                    points: raw_points.len(),
+                    normals: normals.len(),
+                });
+            }
+        }
+        let finite = |p: &Point| p.iter().all(|c| c.is_finite());
+        let dropped_non_finite = raw_points.iter().filter(|p| !finite(p)).count();
+        let (points, normals) = match raw_normals {
+            None => (raw_points.into_iter().filter(finite).collect::<Vec<_>>(), None),
+            Some(normals) => {
+                let (points, normals): (Vec<Point>, Vec<Vector>) = raw_points
+                    .into_iter()
+                    .zip(normals)
+                    .filter(|(p, _)| finite(p))
+                    .unzip();
+                let normals: Option<Vec<Vector>> = normals
+                    .into_iter()
+                    .map(|n| {
+                        let len = n.norm();
+                        (len.is_finite() && len > 1e-12).then(|| n / len)
+                    })
+                    .collect();
+                (points, normals)
+            }
+        };
+        if points.is_empty() {
+            return Err(CloudError::Empty { dropped: dropped_non_finite });
+        }
+        Ok(Self { points, normals, dropped_non_finite })
+    }
+
+    /// The points, metres.
+    pub fn points(&self) -> &[Point] {
+        &self.points
+    }
+
+    /// Outward unit normals, one per point, when the input had them.
+    pub fn normals(&self) -> Option<&[Vector]> {
+        self.normals.as_deref()
+    }
+
+    /// Number of points (never zero).
+    pub fn len(&self) -> usize {
+        self.points.len()
+    }
+
+    /// Always false: a `PointCloud` is never empty. Present for clippy's `len_without_is_empty`.
+    pub fn is_empty(&self) -> bool {
+        self.points.is_empty()
+    }
+
+    /// How many input points were dropped for a non-finite coordinate.
+    pub fn dropped_non_finite(&self) -> usize {
+        self.dropped_non_finite
+    }
+
+    /// A cloud of the points (and normals) at `indices`, in that order.
+    ///
+    /// # Panics
+    /// When `indices` is empty or an index is out of range: callers select from `0..len()`.
+    pub fn select(&self, indices: &[usize]) -> Self {
+        assert!(!indices.is_empty(), "select needs at least one index");
+        Self {
+            points: indices.iter().map(|&i| self.points[i]).collect(),
+            normals: self.normals.as_ref().map(|n| indices.iter().map(|&i| n[i]).collect()),
+            dropped_non_finite: self.dropped_non_finite,
+        }
+    }
+
+    /// The diagonal of the axis-aligned bounding box, metres.
+    pub fn bounding_box_diagonal(&self) -> Real {
+        let (lo, hi) = bounding_box(&self.points);
+        (hi - lo).norm()
+    }
+}
+
+/// The axis-aligned bounding box of a non-empty slice of points: (min, max).
+pub(crate) fn bounding_box(points: &[Point]) -> (Point, Point) {
+    let mut lo = points[0];
+    let mut hi = points[0];
+    for p in points {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
+    }
+    (lo, hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_points_are_dropped_and_counted() {
+        let raw = vec![
+            Point::new(0.0, 0.0, 0.0),
+            Point::new(Real::NAN, 0.0, 0.0),
+            Point::new(1.0, Real::INFINITY, 0.0),
+            Point::new(1.0, 1.0, 1.0),
+        ];
+        let cloud = PointCloud::new(raw, None).unwrap();
+        assert_eq!(cloud.len(), 2);
+        assert_eq!(cloud.dropped_non_finite(), 2);
+    }
+
+    #[test]
+    fn an_all_nan_cloud_is_empty() {
+        let raw = vec![Point::new(Real::NAN, 0.0, 0.0); 3];
+        assert_eq!(PointCloud::new(raw, None), Err(CloudError::Empty { dropped: 3 }));
+    }
+
+    #[test]
+    fn normals_follow_their_points_and_are_normalised() {
+        let raw = vec![Point::new(Real::NAN, 0.0, 0.0), Point::new(1.0, 0.0, 0.0)];
+        let normals = vec![Vector::new(1.0, 0.0, 0.0), Vector::new(0.0, 0.0, 2.0)];
+        let cloud = PointCloud::new(raw, Some(normals)).unwrap();
+        assert_eq!(cloud.normals().unwrap(), &[Vector::new(0.0, 0.0, 1.0)]);
+    }
+}

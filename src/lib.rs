@@ -1,0 +1,7 @@
+//! graspd: grasp planning from point clouds.
+//!
+//! The modules follow the pipeline of Huebner et al., "Representations for Object Grasping and
+//! Learning from Experience" (see `SPEC.md`):
+//! - [`geometry`]: the base every stage uses (clouds, meshes, hulls, mass properties, Delaunay).
+
+pub mod geometry;
