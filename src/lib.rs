@@ -2,6 +2,8 @@
 //!
 //! The modules follow the pipeline of Huebner et al., "Representations for Object Grasping and
 //! Learning from Experience" (see `SPEC.md`):
-//! - [`geometry`]: the base every stage uses (clouds, meshes, hulls, mass properties, Delaunay).
+//! - [`geometry`]: the base every stage uses (clouds, meshes, hulls, mass properties, Delaunay);
+//! - [`reconstruct`]: the closed mesh through the points (paper II-C).
 
 pub mod geometry;
+pub mod reconstruct;

@@ -3,12 +3,14 @@
 //!
 //! One scalar type for the whole crate: [`Real`] (`f64`), metres.
 
+mod delaunay3;
 mod mass_properties;
 mod point_cloud;
 mod tri_mesh;
 
+pub use delaunay3::{Delaunay3, DelaunayError, NO_TET, Tet};
 pub use mass_properties::{MassProperties, principal_axes};
-pub use point_cloud::{CloudError, PointCloud};
+pub use point_cloud::{CloudError, PointCloud, bounding_box};
 pub use tri_mesh::{MeshTopology, TriMesh};
 
 /// The scalar type of all geometry in graspd.

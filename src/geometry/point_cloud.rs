@@ -114,7 +114,7 @@ impl PointCloud {
 }
 
 /// The axis-aligned bounding box of a non-empty slice of points: (min, max).
-pub(crate) fn bounding_box(points: &[Point]) -> (Point, Point) {
+pub fn bounding_box(points: &[Point]) -> (Point, Point) {
     let mut lo = points[0];
     let mut hi = points[0];
     for p in points {

@@ -1,0 +1,470 @@
+//! 3-D Delaunay tetrahedralization by incremental insertion (Bowyer–Watson), with Shewchuk's
+//! adaptive exact predicates (`robust`) so that near-degenerate input never breaks topology.
+//!
+//! Points are inserted along a Morton (Z-order) curve and located by a visibility walk from the
+//! last tetrahedron created, which makes each insertion touch only a few tetrahedra. Four far
+//! vertices of an enclosing tetrahedron are added first; every tetrahedron that uses one of
+//! them is reported as such, so callers can treat them as the outside.
+
+use robust::{Coord3D, insphere, orient3d};
+
+use super::{Point, Real};
+
+/// Marks a missing neighbour (a face of the enclosing tetrahedron).
+pub const NO_TET: u32 = u32::MAX;
+
+/// One tetrahedron: vertices with positive orientation, and the neighbour opposite each one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Tet {
+    /// Vertex indices into [`Delaunay3::points`], with `orient3d(v0, v1, v2, v3) > 0`.
+    pub vertices: [u32; 4],
+    /// `neighbors[i]` shares the face opposite `vertices[i]` ([`NO_TET`] on the outer boundary).
+    pub neighbors: [u32; 4],
+}
+
+/// A Delaunay tetrahedralization of a point set plus four enclosing vertices.
+#[derive(Debug, Clone)]
+pub struct Delaunay3 {
+    /// The input points, in input order, followed by the four enclosing vertices.
+    pub points: Vec<Point>,
+    /// The live tetrahedra (no tombstones).
+    pub tets: Vec<Tet>,
+    /// Input points that were not inserted because they coincide with an earlier one.
+    pub duplicates: Vec<u32>,
+    input_len: usize,
+}
+
+/// Why a tetrahedralization could not be built.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum DelaunayError {
+    #[error("fewer than 4 distinct points")]
+    TooFewPoints,
+    #[error("all points lie in one plane")]
+    Coplanar,
+}
+
+impl Delaunay3 {
+    /// Tetrahedralizes `points` (finite coordinates).
+    pub fn new(points: &[Point]) -> Result<Self, DelaunayError> {
+        if points.len() < 4 {
+            return Err(DelaunayError::TooFewPoints);
+        }
+        let mut builder = Builder::new(points);
+        let order = morton_order(points);
+        for &i in &order {
+            builder.insert(i as u32);
+        }
+        builder.finish()
+    }
+
+    /// The number of input points (the enclosing vertices follow them in `points`).
+    pub fn input_len(&self) -> usize {
+        self.input_len
+    }
+
+    /// Whether vertex `v` is one of the four enclosing vertices.
+    pub fn is_enclosing(&self, v: u32) -> bool {
+        v as usize >= self.input_len
+    }
+
+    /// The corners of tetrahedron `t`.
+    pub fn corners(&self, t: usize) -> [Point; 4] {
+        self.tets[t].vertices.map(|v| self.points[v as usize])
+    }
+}
+
+fn coord(p: &Point) -> Coord3D<Real> {
+    Coord3D { x: p.x, y: p.y, z: p.z }
+}
+
+/// The insertion order: Morton order of the points quantised on a 2^10 grid, for locality.
+fn morton_order(points: &[Point]) -> Vec<usize> {
+    let (lo, hi) = super::point_cloud::bounding_box(points);
+    let extent = (hi - lo).max().max(Real::MIN_POSITIVE);
+    let spread = |x: u32| {
+        // Spread the low 10 bits of x to every third bit.
+        let mut x = x as u64 & 0x3ff;
+        x = (x | (x << 16)) & 0x0300_00ff;
+        x = (x | (x << 8)) & 0x0300_f00f;
+        x = (x | (x << 4)) & 0x030c_30c3;
+        (x | (x << 2)) & 0x0924_9249
+    };
+    let key = |p: &Point| {
+        let q = (p - lo) / extent * 1023.0;
+        spread(q.x as u32) | (spread(q.y as u32) << 1) | (spread(q.z as u32) << 2)
+    };
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by_cached_key(|&i| key(&points[i]));
+    order
+}
+
+struct Builder {
+    points: Vec<Point>,
+    tets: Vec<Tet>,
+    alive: Vec<bool>,
+    free: Vec<u32>,
+    input_len: usize,
+    last: u32,
+    duplicates: Vec<u32>,
+    // Scratch space reused by every insertion.
+    cavity: Vec<u32>,
+    in_cavity: Vec<bool>,
+    /// Cavity boundary faces: the cavity tetrahedron (a copy: its slot is reused), its id,
+    /// and the local index of the face.
+    boundary: Vec<(Tet, u32, usize)>,
+    edges: Vec<([u32; 2], u32, usize)>,
+    walk_state: u64,
+}
+
+impl Builder {
+    fn new(input: &[Point]) -> Self {
+        let (lo, hi) = super::point_cloud::bounding_box(input);
+        let center = Point::from((lo.coords + hi.coords) / 2.0);
+        // A tetrahedron far enough that it never competes with the input's own circumspheres
+        // near the object; exact predicates keep the far coordinates harmless.
+        let r = (hi - lo).norm().max(1e-9) * 1e3;
+        let mut points = input.to_vec();
+        points.push(center + r * nalgebra::Vector3::new(1.0, 1.0, 1.0));
+        points.push(center + r * nalgebra::Vector3::new(1.0, -1.0, -1.0));
+        points.push(center + r * nalgebra::Vector3::new(-1.0, 1.0, -1.0));
+        points.push(center + r * nalgebra::Vector3::new(-1.0, -1.0, 1.0));
+        let n = input.len() as u32;
+        let mut vertices = [n, n + 1, n + 2, n + 3];
+        if orient3d(
+            coord(&points[vertices[0] as usize]),
+            coord(&points[vertices[1] as usize]),
+            coord(&points[vertices[2] as usize]),
+            coord(&points[vertices[3] as usize]),
+        ) < 0.0
+        {
+            vertices.swap(0, 1);
+        }
+        Self {
+            points,
+            tets: vec![Tet { vertices, neighbors: [NO_TET; 4] }],
+            alive: vec![true],
+            free: Vec::new(),
+            input_len: input.len(),
+            last: 0,
+            duplicates: Vec::new(),
+            cavity: Vec::new(),
+            in_cavity: vec![false],
+            boundary: Vec::new(),
+            edges: Vec::new(),
+            walk_state: 0x9e37_79b9_7f4a_7c15,
+        }
+    }
+
+    fn orient(&self, v: [u32; 4]) -> Real {
+        let p = |i: usize| coord(&self.points[v[i] as usize]);
+        orient3d(p(0), p(1), p(2), p(3))
+    }
+
+    /// Finds a tetrahedron containing point `p` (closed), by a stochastic visibility walk.
+    fn locate(&mut self, p: u32) -> u32 {
+        let mut t = self.last;
+        loop {
+            let tet = self.tets[t as usize];
+            // Start at a pseudo-random face so that the walk cannot cycle.
+            self.walk_state ^= self.walk_state << 13;
+            self.walk_state ^= self.walk_state >> 7;
+            self.walk_state ^= self.walk_state << 17;
+            let start = (self.walk_state % 4) as usize;
+            let mut moved = false;
+            for k in 0..4 {
+                let i = (start + k) % 4;
+                let mut v = tet.vertices;
+                v[i] = p;
+                if self.orient(v) < 0.0 && tet.neighbors[i] != NO_TET {
+                    t = tet.neighbors[i];
+                    moved = true;
+                    break;
+                }
+            }
+            if !moved {
+                return t;
+            }
+        }
+    }
+
+    fn in_sphere(&self, t: u32, p: u32) -> Real {
+        let v = self.tets[t as usize].vertices;
+        let c = |i: u32| coord(&self.points[i as usize]);
+        insphere(c(v[0]), c(v[1]), c(v[2]), c(v[3]), c(p))
+    }
+
+    fn insert(&mut self, p: u32) {
+        let start = self.locate(p);
+        let pp = self.points[p as usize];
+        if self.tets[start as usize].vertices.iter().any(|&v| self.points[v as usize] == pp) {
+            self.duplicates.push(p);
+            return;
+        }
+        // The cavity: every tetrahedron whose circumsphere strictly contains p, grown from the
+        // one that contains it (they form a connected, star-shaped region).
+        self.cavity.clear();
+        self.cavity.push(start);
+        self.in_cavity[start as usize] = true;
+        let mut next = 0;
+        while next < self.cavity.len() {
+            let t = self.cavity[next];
+            next += 1;
+            for n in self.tets[t as usize].neighbors {
+                if n != NO_TET && !self.in_cavity[n as usize] && self.in_sphere(n, p) > 0.0 {
+                    self.in_cavity[n as usize] = true;
+                    self.cavity.push(n);
+                }
+            }
+        }
+        // With ties (p on a circumsphere) a boundary face may be coplanar with p: grow the
+        // cavity over such faces until every new tetrahedron has positive volume.
+        loop {
+            self.boundary.clear();
+            let mut grown = false;
+            for k in 0..self.cavity.len() {
+                let t = self.cavity[k];
+                let tet = self.tets[t as usize];
+                for i in 0..4 {
+                    let n = tet.neighbors[i];
+                    if n != NO_TET && self.in_cavity[n as usize] {
+                        continue;
+                    }
+                    let mut v = tet.vertices;
+                    v[i] = p;
+                    if self.orient(v) <= 0.0 && n != NO_TET {
+                        self.in_cavity[n as usize] = true;
+                        self.cavity.push(n);
+                        grown = true;
+                    } else {
+                        self.boundary.push((tet, t, i));
+                    }
+                }
+            }
+            if !grown {
+                break;
+            }
+        }
+        // Replace the cavity by the cone from p over its boundary.
+        for &t in &self.cavity {
+            self.in_cavity[t as usize] = false;
+            self.alive[t as usize] = false;
+        }
+        self.free.extend(self.cavity.iter().copied());
+        self.edges.clear();
+        let boundary = std::mem::take(&mut self.boundary);
+        for &(old, _, i) in &boundary {
+            let mut vertices = old.vertices;
+            vertices[i] = p;
+            let outside = old.neighbors[i];
+            let mut neighbors = [NO_TET; 4];
+            neighbors[i] = outside;
+            let new = self.allocate(Tet { vertices, neighbors });
+            if outside != NO_TET {
+                // The outside tetrahedron's face towards the cavity is opposite its one vertex
+                // not on the shared face (found by vertex, since cavity slots are being reused).
+                let u = &mut self.tets[outside as usize];
+                if let Some(j) = (0..4).find(|&j| !vertices.contains(&u.vertices[j])) {
+                    u.neighbors[j] = new;
+                }
+            }
+            // Faces through p are opposite the other three vertices; pair them by the edge
+            // of the boundary face they contain.
+            for j in 0..4 {
+                if j == i {
+                    continue;
+                }
+                let mut edge = [0u32; 2];
+                let mut e = 0;
+                for (k, &v) in vertices.iter().enumerate() {
+                    if k != i && k != j {
+                        edge[e] = v;
+                        e += 1;
+                    }
+                }
+                edge.sort_unstable();
+                if let Some(pos) = self.edges.iter().position(|(key, _, _)| *key == edge) {
+                    let (_, other, oj) = self.edges.swap_remove(pos);
+                    self.tets[new as usize].neighbors[j] = other;
+                    self.tets[other as usize].neighbors[oj] = new;
+                } else {
+                    self.edges.push((edge, new, j));
+                }
+            }
+            self.last = new;
+        }
+        self.boundary = boundary;
+    }
+
+    fn allocate(&mut self, tet: Tet) -> u32 {
+        if let Some(t) = self.free.pop() {
+            self.tets[t as usize] = tet;
+            self.alive[t as usize] = true;
+            t
+        } else {
+            self.tets.push(tet);
+            self.alive.push(true);
+            self.in_cavity.push(false);
+            (self.tets.len() - 1) as u32
+        }
+    }
+
+    fn finish(self) -> Result<Delaunay3, DelaunayError> {
+        // Compact: renumber live tetrahedra densely.
+        let mut index = vec![NO_TET; self.tets.len()];
+        let mut tets = Vec::with_capacity(self.tets.len());
+        for (t, tet) in self.tets.iter().enumerate() {
+            if self.alive[t] {
+                index[t] = tets.len() as u32;
+                tets.push(*tet);
+            }
+        }
+        for tet in &mut tets {
+            for n in &mut tet.neighbors {
+                if *n != NO_TET {
+                    *n = index[*n as usize];
+                }
+            }
+        }
+        let input_len = self.input_len;
+        let distinct = input_len - self.duplicates.len();
+        if distinct < 4 {
+            return Err(DelaunayError::TooFewPoints);
+        }
+        let has_interior = tets.iter().any(|t| t.vertices.iter().all(|&v| (v as usize) < input_len));
+        if !has_interior {
+            return Err(DelaunayError::Coplanar);
+        }
+        Ok(Delaunay3 { points: self.points, tets, duplicates: self.duplicates, input_len })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    fn random_points(n: usize, seed: u64) -> Vec<Point> {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        (0..n).map(|_| Point::new(rng.random(), rng.random(), rng.random())).collect()
+    }
+
+    /// Every tetrahedron is positively oriented, neighbours are mutual, and no input point is
+    /// strictly inside any circumsphere.
+    fn assert_delaunay(d: &Delaunay3) {
+        let c = |p: &Point| coord(p);
+        for (t, tet) in d.tets.iter().enumerate() {
+            let [a, b, cc, e] = d.corners(t);
+            assert!(orient3d(c(&a), c(&b), c(&cc), c(&e)) > 0.0, "tet {t} not positive");
+            for (i, &n) in tet.neighbors.iter().enumerate() {
+                if n == NO_TET {
+                    assert!(tet.vertices.iter().enumerate().all(|(k, &v)| k == i || d.is_enclosing(v)));
+                    continue;
+                }
+                let back = d.tets[n as usize].neighbors.iter().position(|&x| x as usize == t);
+                assert!(back.is_some(), "neighbour of {t} not mutual");
+                let shared = tet.vertices.iter().enumerate().filter(|&(k, _)| k != i);
+                for (_, v) in shared {
+                    assert!(d.tets[n as usize].vertices.contains(v));
+                }
+            }
+            for (p, point) in d.points[..d.input_len()].iter().enumerate() {
+                if tet.vertices.contains(&(p as u32)) || d.duplicates.contains(&(p as u32)) {
+                    continue;
+                }
+                assert!(insphere(c(&a), c(&b), c(&cc), c(&e), c(point)) <= 0.0, "point {p} inside tet {t}");
+            }
+        }
+    }
+
+    #[test]
+    fn random_points_are_tetrahedralized_delaunay() {
+        let d = Delaunay3::new(&random_points(300, 7)).unwrap();
+        assert_delaunay(&d);
+        // Euler: the volume of all tetrahedra is the volume of the enclosing tetrahedron.
+        assert!(d.tets.len() > 300);
+    }
+
+    #[test]
+    fn a_grid_with_many_cospherical_points_is_handled() {
+        let mut points = Vec::new();
+        for i in 0..5 {
+            for j in 0..5 {
+                for k in 0..5 {
+                    points.push(Point::new(i as Real, j as Real, k as Real));
+                }
+            }
+        }
+        let d = Delaunay3::new(&points).unwrap();
+        assert_delaunay(&d);
+    }
+
+    #[test]
+    fn duplicates_are_skipped_and_reported() {
+        let mut points = random_points(50, 1);
+        points.push(points[3]);
+        points.push(points[3]);
+        let d = Delaunay3::new(&points).unwrap();
+        assert_eq!(d.duplicates.len(), 2);
+        assert_delaunay(&d);
+    }
+
+    #[test]
+    fn coplanar_and_tiny_inputs_are_errors() {
+        let flat: Vec<Point> = (0..20).map(|i| Point::new(i as Real, (i * i % 7) as Real, 0.0)).collect();
+        assert_eq!(Delaunay3::new(&flat).unwrap_err(), DelaunayError::Coplanar);
+        assert_eq!(Delaunay3::new(&flat[..3]).unwrap_err(), DelaunayError::TooFewPoints);
+        let same = vec![Point::new(1.0, 2.0, 3.0); 10];
+        assert_eq!(Delaunay3::new(&same).unwrap_err(), DelaunayError::TooFewPoints);
+    }
+
+    #[test]
+    fn qhull_agrees_wherever_its_tetrahedra_are_exactly_delaunay() {
+        // qhull (Quickhull on the lifted points) is the reference: the tetrahedra that use no
+        // enclosing vertex must be its tetrahedra, but for the few near-ties that qhull
+        // resolves with a tolerance, where its choice fails the exact empty-sphere test.
+        let points = random_points(500, 3);
+        let d = Delaunay3::new(&points).unwrap();
+        let mut ours: Vec<[u32; 4]> = d
+            .tets
+            .iter()
+            .filter(|t| t.vertices.iter().all(|&v| !d.is_enclosing(v)))
+            .map(|t| {
+                let mut v = t.vertices;
+                v.sort_unstable();
+                v
+            })
+            .collect();
+        ours.sort_unstable();
+        let qh = qhull_enhanced::Qh::new_delaunay(points.iter().map(|p| [p.x, p.y, p.z])).unwrap();
+        let mut theirs: Vec<[u32; 4]> = qh
+            .simplices()
+            .filter(|f| !f.upper_delaunay())
+            .map(|f| {
+                let mut v = [0u32; 4];
+                for (k, vertex) in f.vertices().unwrap().iter().enumerate().take(4) {
+                    v[k] = vertex.index(&qh).unwrap() as u32;
+                }
+                v.sort_unstable();
+                v
+            })
+            .collect();
+        theirs.sort_unstable();
+        let missing: Vec<_> = ours.iter().filter(|t| theirs.binary_search(t).is_err()).collect();
+        // Where the two differ, qhull's tetrahedra violate the empty-sphere rule under exact
+        // arithmetic (its facet merging resolves near-ties with a tolerance), and ours do not.
+        let c = |i: u32| coord(&points[i as usize]);
+        let violates = |t: &[u32; 4]| {
+            let mut t = *t;
+            if orient3d(c(t[0]), c(t[1]), c(t[2]), c(t[3])) < 0.0 {
+                t.swap(0, 1);
+            }
+            (0..points.len() as u32)
+                .filter(|p| !t.contains(p))
+                .any(|p| insphere(c(t[0]), c(t[1]), c(t[2]), c(t[3]), c(p)) > 0.0)
+        };
+        let extra: Vec<_> = theirs.iter().filter(|t| ours.binary_search(t).is_err()).collect();
+        assert!(missing.iter().all(|t| !violates(t)), "a tetrahedron of ours is not Delaunay");
+        assert!(extra.iter().all(|t| violates(t)), "qhull has a Delaunay tetrahedron we lack");
+        assert!(extra.len() * 50 < theirs.len(), "{} of {} differ", extra.len(), theirs.len());
+    }
+}

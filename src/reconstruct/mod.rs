@@ -1,0 +1,106 @@
+//! Mesh building (paper section II-C, `SPEC.md` step 6): a closed, outward-oriented 2-manifold
+//! triangle mesh interpolating the points, from a labelling of the Delaunay tetrahedra into
+//! inside and outside in the manner of the Power Crust and Robust Crust.
+//!
+//! The steps, one file each:
+//! 1. [`shield`]: points on a sphere around the cloud, so every sample's Voronoi cell is
+//!    bounded and the tetrahedra that touch the shield are known to be outside;
+//! 2. [`circumspheres`]: the Voronoi vertices (circumcentres) and their balls;
+//! 3. [`poles`]: each sample's two poles, the farthest Voronoi vertices on either side;
+//! 4. [`labelling`]: inside/outside labels grown greedily from the shield, by how deeply the
+//!    balls of neighbouring tetrahedra intersect (and by the normals, when the cloud has them);
+//! 5. [`manifold`]: relabelling until the inside is one solid whose boundary is a 2-manifold;
+//! 6. [`boundary`]: the faces between inside and outside, oriented outward;
+//! 7. [`confidence`]: the fraction of points the mesh represents.
+
+mod boundary;
+mod circumspheres;
+mod confidence;
+mod labelling;
+mod manifold;
+mod poles;
+mod shield;
+
+use std::time::Instant;
+
+use crate::geometry::{Delaunay3, DelaunayError, PointCloud, TriMesh};
+
+pub use confidence::confidence;
+
+/// Parameters of the reconstruction; the defaults are the paper's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReconstructOptions {
+    /// Meshes that represent fewer than this fraction of the points are rejected
+    /// (paper II-C: 90 %).
+    pub min_confidence: f64,
+    /// A point counts as represented when it is within this fraction of the bounding-box
+    /// diagonal from the mesh (`SPEC.md` step 6: 1 %).
+    pub confidence_tolerance: f64,
+    /// Number of shield points around the cloud (default 256).
+    pub shield_points: usize,
+}
+
+impl Default for ReconstructOptions {
+    fn default() -> Self {
+        Self { min_confidence: 0.90, confidence_tolerance: 0.01, shield_points: 256 }
+    }
+}
+
+/// A reconstructed surface.
+#[derive(Debug, Clone)]
+pub struct Reconstruction {
+    /// Closed, 2-manifold, outward-oriented.
+    pub mesh: TriMesh,
+    /// For each mesh vertex, the index of the cloud point it is.
+    pub vertex_source: Vec<u32>,
+    /// Fraction of the cloud's points on the mesh (as vertices or within the tolerance).
+    pub confidence: f64,
+    /// Milliseconds spent in the Delaunay tetrahedralization and in the rest.
+    pub delaunay_ms: f64,
+    pub labelling_ms: f64,
+}
+
+/// Why no acceptable mesh could be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ReconstructError {
+    #[error("too few distinct points to build a mesh ({0}); at least 4 are needed")]
+    TooFewPoints(usize),
+    #[error("all points lie in one plane: a flat cloud encloses no volume")]
+    Coplanar,
+    #[error("no closed surface could be found in the points")]
+    NoSurface,
+    #[error("mesh confidence {confidence:.3} is below the minimum {minimum:.2}: the points do not describe a closed surface well enough")]
+    LowConfidence { confidence: f64, minimum: f64 },
+}
+
+/// Builds a closed mesh through the points of `cloud` (paper II-C).
+pub fn reconstruct(cloud: &PointCloud, options: &ReconstructOptions) -> Result<Reconstruction, ReconstructError> {
+    let samples = cloud.points();
+    let started = Instant::now();
+    let shield = shield::shield(samples, options.shield_points);
+    let mut points = samples.to_vec();
+    points.extend_from_slice(&shield);
+    let delaunay = Delaunay3::new(&points).map_err(|e| match e {
+        DelaunayError::TooFewPoints => ReconstructError::TooFewPoints(samples.len()),
+        DelaunayError::Coplanar => ReconstructError::Coplanar,
+    })?;
+    let delaunay_ms = started.elapsed().as_secs_f64() * 1e3;
+
+    let started = Instant::now();
+    let n_samples = samples.len();
+    let spheres = circumspheres::circumspheres(&delaunay);
+    let poles = poles::poles(&delaunay, &spheres, n_samples);
+    let is_sample = |v: u32| (v as usize) < n_samples;
+    let mut labels = labelling::label(&delaunay, &spheres, &poles, n_samples, cloud.normals());
+    manifold::make_manifold(&delaunay, &mut labels, &spheres, is_sample);
+    let (mesh, vertex_source) = boundary::boundary_mesh(&delaunay, &labels);
+    if mesh.faces.is_empty() {
+        return Err(ReconstructError::NoSurface);
+    }
+    let confidence = confidence(&mesh, &vertex_source, samples, options.confidence_tolerance);
+    let labelling_ms = started.elapsed().as_secs_f64() * 1e3;
+    if confidence < options.min_confidence {
+        return Err(ReconstructError::LowConfidence { confidence, minimum: options.min_confidence });
+    }
+    Ok(Reconstruction { mesh, vertex_source, confidence, delaunay_ms, labelling_ms })
+}
