@@ -21,6 +21,9 @@ use crate::geometry::{Delaunay3, NO_TET};
 /// After this many fills, only carving is allowed, which only shrinks the inside and so
 /// always terminates.
 const MAX_FILLS_PER_VERTEX: usize = 4;
+/// Rounds of mixed repair before carving only, and the limit on all rounds.
+const MIXED_ROUNDS: usize = 6;
+const MAX_ROUNDS: usize = 64;
 
 /// Relabels `labels` in place until the inside is one face-connected solid with a manifold
 /// boundary. `is_sample` tells the cloud's points from the shield's.
@@ -48,8 +51,11 @@ pub fn make_manifold(delaunay: &Delaunay3, labels: &mut [Label], _balls: &[Ball]
 
     let mut fills = 0usize;
     let fill_budget = MAX_FILLS_PER_VERTEX * n_points;
-    for _round in 0..8 {
-        keep_largest_solid(delaunay, labels);
+    // Mixed repairs for a few rounds, then carving only (which can only shrink the inside,
+    // so it ends), without refilling bubbles.
+    for round in 0..MAX_ROUNDS {
+        let carve_only = round >= MIXED_ROUNDS;
+        keep_largest_solid(delaunay, labels, !carve_only);
         let mut queue: VecDeque<u32> = (0..n_points as u32).filter(|&v| is_sample(v)).collect();
         let mut queued = vec![true; n_points];
         let mut changed = false;
@@ -76,7 +82,7 @@ pub fn make_manifold(delaunay: &Delaunay3, labels: &mut [Label], _balls: &[Ball]
             let fillable = outside.iter().enumerate().filter(|&(i, g)| i != keep_out && !fixed_outside(g)).count()
                 == outside.len().saturating_sub(1);
             let fill_cost = outside.iter().enumerate().filter(|&(i, _)| i != keep_out).map(|(_, g)| g.len()).sum::<usize>();
-            let carve = !(fillable && fills < fill_budget && outside.len() > 1 && (inside.len() <= 1 || fill_cost <= flips(&inside)));
+            let carve = carve_only || !(fillable && fills < fill_budget && outside.len() > 1 && (inside.len() <= 1 || fill_cost <= flips(&inside)));
             let flipped: Vec<u32> = if carve {
                 let keep = (0..inside.len()).max_by_key(|&i| inside[i].len()).unwrap_or(0);
                 inside.iter().enumerate().filter(|&(i, _)| i != keep).flat_map(|(_, g)| g.iter().copied()).collect()
@@ -100,7 +106,6 @@ pub fn make_manifold(delaunay: &Delaunay3, labels: &mut [Label], _balls: &[Ball]
             break;
         }
     }
-    keep_largest_solid(delaunay, labels);
 }
 
 /// The face-connected groups of the tetrahedra in `tets` (one vertex's star) on `side`.
@@ -129,9 +134,9 @@ fn groups(delaunay: &Delaunay3, labels: &[Label], tets: &[u32], side: Side, mark
     result
 }
 
-/// Keeps only the largest face-connected inside component (by volume), and fills outside
-/// cavities that the shield cannot reach (bubbles inside the solid).
-fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label]) {
+/// Keeps only the largest face-connected inside component (by volume), and, with
+/// `fill_bubbles`, fills outside cavities that the shield cannot reach (bubbles in the solid).
+fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label], fill_bubbles: bool) {
     let n = delaunay.tets.len();
     let components = components(delaunay, labels, Side::Inside);
     let volume = |group: &Vec<u32>| -> f64 {
@@ -151,6 +156,9 @@ fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label]) {
                 }
             }
         }
+    }
+    if !fill_bubbles {
+        return;
     }
     // Outside tetrahedra reached from the fixed ones through outside faces.
     let mut reached = vec![false; n];
