@@ -5,3 +5,4 @@
 //! - [`geometry`]: the base every stage uses (clouds, meshes, hulls, mass properties, Delaunay).
 
 pub mod geometry;
+pub mod io;
