@@ -137,12 +137,8 @@ impl PcdHeader {
                     });
                 }
                 _ if number == 1 => return Err(ReadError::header("not a PCD file")),
-                other => {
-                    return Err(at(format!(
-                        "unknown keyword '{}'",
-                        super::text_lines::shorten(other)
-                    )));
-                }
+                // Like PCL, skip entries it does not know (SENSOR_ORIGIN, vendor keys).
+                _ => {}
             }
         }
         Err(ReadError::header("no DATA line"))
