@@ -144,33 +144,33 @@ impl<'a> BodyReader<'a> {
         let capacity = self.capacity_for(element.count);
         let mut points = Vec::with_capacity(capacity);
         let mut normals = columns.normals.map(|_| Vec::with_capacity(capacity));
-        let mut push = |values: &[f64]| {
-            let [x, y, z] = columns.xyz.map(|c| values[c]);
-            points.push(Point::new(x, y, z));
-            if let (Some(normals), Some(n)) = (&mut normals, columns.normals) {
-                let [x, y, z] = n.map(|c| values[c]);
-                normals.push(Vector::new(x, y, z));
-            }
-        };
         match (self.encoding, element.fixed_stride()) {
-            // The fast path: fixed-size binary records, checked for length once.
+            // The fast path: fixed-size binary records, checked for length once, and only
+            // the wanted columns decoded.
             (PlyEncoding::BinaryLittleEndian | PlyEncoding::BinaryBigEndian, Some(stride)) => {
                 let data = self.fixed_records(element, stride)?;
                 let big = self.big_endian();
-                let offsets: Vec<(usize, Scalar)> = scalar_layout(element);
-                let mut values = vec![0.0; offsets.len()];
+                let layout = scalar_layout(element);
+                let xyz = columns.xyz.map(|c| layout[c]);
+                let normal = columns.normals.map(|n| n.map(|c| layout[c]));
+                let value = |record: &[u8], (offset, ty): (usize, Scalar)| {
+                    ty.decode(&record[offset..], big)
+                };
                 for record in data.chunks_exact(stride.max(1)) {
-                    for (value, &(offset, ty)) in values.iter_mut().zip(&offsets) {
-                        *value = ty.decode(&record[offset..], big);
+                    points.push(Point::from(xyz.map(|c| value(record, c))));
+                    if let (Some(normals), Some(n)) = (&mut normals, normal) {
+                        normals.push(Vector::from(n.map(|c| value(record, c))));
                     }
-                    push(&values);
                 }
             }
             _ => {
                 let mut values = Values::new();
                 for i in 0..element.count {
                     self.record(element, i, &mut values, |_, _| Ok(()))?;
-                    push(&values);
+                    points.push(Point::from(columns.xyz.map(|c| values[c])));
+                    if let (Some(normals), Some(n)) = (&mut normals, columns.normals) {
+                        normals.push(Vector::from(n.map(|c| values[c])));
+                    }
                 }
             }
         }
