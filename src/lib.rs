@@ -3,7 +3,9 @@
 //! The modules follow the pipeline of Huebner et al., "Representations for Object Grasping and
 //! Learning from Experience" (see `SPEC.md`):
 //! - [`geometry`]: the base every stage uses (clouds, meshes, hulls, mass properties, Delaunay);
+//! - [`io`]: reading clouds (JSON, PLY, PCD, XYZ) and reading and writing meshes;
 //! - [`reconstruct`]: the closed mesh through the points (paper II-C).
 
 pub mod geometry;
+pub mod io;
 pub mod reconstruct;
