@@ -64,24 +64,8 @@ pub fn true_mesh(id: &str) -> TriMesh {
     graspd::io::read_mesh_file(&path, None).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// A dev cloud (`objects/<id>/<kind>.ply` or `rescans/<id>.ply`), ASCII PLY with `x y z`
-/// and optionally `nx ny nz`.
+/// A dev cloud (`objects/<id>/<kind>.ply` or `rescans/<id>.ply`), read by graspd's own reader.
 pub fn cloud(relative: &str) -> graspd::geometry::PointCloud {
     let path = data_dir().join(relative);
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let header_end = text.find("end_header").expect("end_header");
-    let has_normals = text[..header_end].contains("property float nx");
-    let mut points = Vec::new();
-    let mut normals = Vec::new();
-    for line in text[header_end..].lines().skip(1) {
-        let v: Vec<f64> = line.split_whitespace().map(|w| w.parse().unwrap()).collect();
-        if v.len() < 3 {
-            continue;
-        }
-        points.push(Point::new(v[0], v[1], v[2]));
-        if has_normals {
-            normals.push(graspd::geometry::Vector::new(v[3], v[4], v[5]));
-        }
-    }
-    graspd::geometry::PointCloud::new(points, has_normals.then_some(normals)).expect("a valid cloud")
+    graspd::io::read_cloud_file(&path, None).unwrap_or_else(|e| panic!("{e}"))
 }
