@@ -5,7 +5,16 @@
 //! - [`geometry`]: the base every stage uses (clouds, meshes, hulls, mass properties, Delaunay);
 //! - [`io`]: reading clouds (JSON, PLY, PCD, XYZ) and reading and writing meshes;
 //! - [`reconstruct`]: the closed mesh through the points (paper II-C).
+//!
+//! The service on top: [`service`] (use cases on a bounded worker pool), [`api`] (axum routes),
+//! [`app`] (building and running the server), [`telemetry`] (logs and metrics), [`cli`].
 
 pub mod geometry;
 pub mod io;
 pub mod reconstruct;
+
+pub mod api;
+pub mod app;
+pub mod cli;
+pub mod service;
+pub mod telemetry;

@@ -1,0 +1,583 @@
+openapi: 3.1.0
+info:
+  title: graspd
+  version: 0.1.0
+  summary: Grasp planning from point clouds.
+  description: |
+    A robot controller POSTs a point cloud of one object; graspd reconstructs a closed mesh,
+    measures it and answers with a force-closure three-finger grasp.
+
+    Units are metres and radians, in the right-handed frame of the input cloud; poses are in
+    the same frame; quaternions are `[w, x, y, z]`.
+
+    Planning runs on a bounded worker pool. When every worker is busy and the queue is full the
+    answer is 503 with `Retry-After`, at once; a request that waits and runs longer than the
+    server's deadline (`--deadline-ms`) is cancelled and answered 503.
+
+    Every error answer has the body `{"error": {"code": "...", "message": "..."}}`; `code` is
+    stable (see `ErrorCode`), `message` is for people.
+  license:
+    name: MIT OR Apache-2.0
+servers:
+  - url: http://127.0.0.1:8080
+paths:
+  /v1/grasp:
+    post:
+      operationId: planGrasp
+      summary: Plan a force-closure grasp for the object in a cloud.
+      description: |
+        Reconstructs the object, looks it up in the experience table and adapts a stored grasp
+        or searches afresh (the three cases of the paper's Table I). With `learn=true` what was
+        planned is stored. Until the grasp planner is part of the build the answer is 501.
+      parameters:
+        - $ref: '#/components/parameters/hand'
+        - $ref: '#/components/parameters/mu'
+        - $ref: '#/components/parameters/samples'
+        - $ref: '#/components/parameters/threshold'
+        - $ref: '#/components/parameters/seed'
+        - $ref: '#/components/parameters/learn'
+        - $ref: '#/components/parameters/include'
+      requestBody:
+        $ref: '#/components/requestBodies/Cloud'
+      responses:
+        '200':
+          description: The grasp, the object it is on, and the stage timings.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/GraspResponse'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '501':
+          $ref: '#/components/responses/NotImplemented'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+  /v1/analyze:
+    post:
+      operationId: analyzeObject
+      summary: Reconstruct and measure the object in a cloud; nothing is stored.
+      parameters:
+        - $ref: '#/components/parameters/seed'
+        - $ref: '#/components/parameters/include'
+      requestBody:
+        $ref: '#/components/requestBodies/Cloud'
+      responses:
+        '200':
+          description: The object's measures and the stage timings.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/AnalyzeResponse'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/Unavailable'
+  /healthz:
+    get:
+      operationId: health
+      summary: The process answers.
+      responses:
+        '200':
+          description: Alive.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Health'
+  /readyz:
+    get:
+      operationId: ready
+      summary: The process and its database answer.
+      responses:
+        '200':
+          description: Ready for planning requests.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Readiness'
+        '503':
+          description: The database does not answer (code `not_ready`).
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Error'
+  /metrics:
+    get:
+      operationId: metrics
+      summary: Prometheus metrics.
+      description: |
+        Text exposition format 0.0.4. Series: `graspd_http_requests_total` and
+        `graspd_http_request_duration_seconds` (by `route`, `method`, `status`),
+        `graspd_queue_depth`, `graspd_in_flight`, `graspd_workers`, `graspd_queue_capacity`,
+        `graspd_rejections_total` (by `reason`: `busy`, `deadline`, `client_gone`),
+        `graspd_stage_duration_seconds` (by `stage`), `graspd_triplets_sampled_total`,
+        `graspd_triplets_force_closure_total`, `graspd_triplets_collision_rejected_total`.
+      responses:
+        '200':
+          description: The metrics.
+          content:
+            text/plain:
+              schema:
+                type: string
+  /openapi.yaml:
+    get:
+      operationId: openapi
+      summary: This document.
+      responses:
+        '200':
+          description: The OpenAPI document of the service.
+          content:
+            application/yaml:
+              schema:
+                type: string
+components:
+  parameters:
+    hand:
+      name: hand
+      in: query
+      description: Hand to configure for the chosen contacts; `none` returns contacts only.
+      schema:
+        type: string
+        enum: [barrett, none]
+        default: barrett
+    mu:
+      name: mu
+      in: query
+      description: Coulomb friction coefficient (finite, >= 0).
+      schema:
+        type: number
+        minimum: 0
+        default: 1.0
+    samples:
+      name: samples
+      in: query
+      description: Contact triplets sampled at most (N of the paper's Algorithm 1).
+      schema:
+        type: integer
+        minimum: 1
+        maximum: 10000
+        default: 400
+    threshold:
+      name: threshold
+      in: query
+      description: Stop at the first grasp whose eps_L1 reaches this; `inf` runs all samples and returns the best.
+      schema:
+        oneOf:
+          - type: number
+            minimum: 0
+          - type: string
+            enum: [inf]
+        default: 0.15
+    seed:
+      name: seed
+      in: query
+      description: Seed of the random reduction (clouds over 10,000 points) and of the sampler; the same request and seed give the same answer.
+      schema:
+        type: integer
+        minimum: 0
+        maximum: 18446744073709551615
+        default: 0
+    learn:
+      name: learn
+      in: query
+      description: Store what was planned in the experience table.
+      schema:
+        type: boolean
+        default: true
+    include:
+      name: include
+      in: query
+      description: Comma list of extras to return: `mesh` (the reconstructed mesh), `parts` (the part of every face), `descriptor` (the 49 Zernike norms).
+      schema:
+        type: string
+        pattern: '^((mesh|parts|descriptor)(,(mesh|parts|descriptor))*)?$'
+      example: mesh,parts
+  requestBodies:
+    Cloud:
+      required: true
+      description: |
+        A point cloud of one object, metres. The format is chosen by `Content-Type`; non-finite
+        points (the NaN of organised depth clouds, `null` in JSON) are dropped and counted.
+        The body limit is the server's `--max-body-mb` (64 MiB by default).
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/CloudJson'
+        application/x-ply:
+          description: Stanford PLY, ASCII or binary (either byte order); vertex properties `x y z` and optionally `nx ny nz`.
+          schema:
+            type: string
+            format: binary
+        model/ply:
+          description: As `application/x-ply`.
+          schema:
+            type: string
+            format: binary
+        application/x-pcd:
+          description: PCL's PCD, ASCII, binary or binary_compressed; fields `x y z` and optionally `normal_x normal_y normal_z`.
+          schema:
+            type: string
+            format: binary
+        text/plain:
+          description: XYZ text, one `x y z [nx ny nz]` per line.
+          schema:
+            type: string
+  responses:
+    BadRequest:
+      description: The body does not parse in the format its content type names (`malformed_cloud`), or could not be received (`body_read_failed`).
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    PayloadTooLarge:
+      description: The body is larger than the server's limit (`body_too_large`); the server stops reading it.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    UnsupportedMediaType:
+      description: Missing or unknown `Content-Type` (`unsupported_media_type`).
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    Unprocessable:
+      description: |
+        A query parameter is unknown, repeated or out of range (`invalid_parameter`, with
+        `parameter` naming it), or the cloud gives no object: `empty_cloud` (no finite point),
+        `invalid_cloud`, `too_few_points`, `coplanar_points`, `no_surface`,
+        `low_mesh_confidence` (under 0.90), `no_volume`.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    Internal:
+      description: A bug (`internal`); nothing stored was changed.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    NotImplemented:
+      description: The route's planner stage is not part of this build yet (`not_implemented`).
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    Unavailable:
+      description: |
+        `overloaded`: every worker is busy and the queue is full (with `Retry-After`);
+        `deadline_exceeded`: planning did not finish within the server's deadline and was
+        cancelled; `cancelled`, `shutting_down`.
+      headers:
+        Retry-After:
+          description: Seconds to wait before retrying; sent with `overloaded`.
+          schema:
+            type: integer
+            minimum: 1
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+  schemas:
+    Vec3:
+      type: array
+      items:
+        type: number
+      minItems: 3
+      maxItems: 3
+    Quaternion:
+      description: Unit quaternion `[w, x, y, z]`.
+      type: array
+      items:
+        type: number
+      minItems: 4
+      maxItems: 4
+    CloudJson:
+      type: object
+      required: [points]
+      properties:
+        points:
+          type: array
+          items:
+            type: array
+            items:
+              type: [number, 'null']
+            minItems: 3
+            maxItems: 3
+        normals:
+          description: One outward normal per point.
+          type: array
+          items:
+            $ref: '#/components/schemas/Vec3'
+    ErrorCode:
+      type: string
+      enum:
+        - malformed_cloud
+        - body_read_failed
+        - body_too_large
+        - unsupported_media_type
+        - invalid_parameter
+        - empty_cloud
+        - invalid_cloud
+        - too_few_points
+        - coplanar_points
+        - no_surface
+        - low_mesh_confidence
+        - no_volume
+        - overloaded
+        - deadline_exceeded
+        - cancelled
+        - shutting_down
+        - not_ready
+        - not_found
+        - method_not_allowed
+        - not_implemented
+        - internal
+    Error:
+      type: object
+      required: [error]
+      additionalProperties: false
+      properties:
+        error:
+          type: object
+          required: [code, message]
+          additionalProperties: false
+          properties:
+            code:
+              $ref: '#/components/schemas/ErrorCode'
+            message:
+              type: string
+            parameter:
+              description: The query parameter at fault (with `invalid_parameter`).
+              type: string
+    Health:
+      type: object
+      required: [status]
+      properties:
+        status:
+          const: ok
+    Readiness:
+      type: object
+      required: [status, database_created, migrations]
+      additionalProperties: false
+      properties:
+        status:
+          const: ready
+        database_created:
+          description: When the database was created, UTC.
+          type: string
+        migrations:
+          description: Migrations applied.
+          type: integer
+          minimum: 1
+    Timings:
+      description: Milliseconds per pipeline stage, and `total`.
+      type: object
+      required: [total]
+      additionalProperties:
+        type: number
+        minimum: 0
+    ObjectFields:
+      description: The object's measures, shared by `AnalyzeResponse` and `GraspResponse.object`.
+      type: object
+      required: [volume, center_of_mass, principal_axes, surface_area, hull_volume, convexity, mesh_confidence, parts, points_in, points_used]
+      properties:
+        volume:
+          description: m³, of the reconstructed closed mesh.
+          type: number
+          exclusiveMinimum: 0
+        center_of_mass:
+          $ref: '#/components/schemas/Vec3'
+        principal_axes:
+          description: Three unit vectors (rows), right-handed, in the order of ascending principal moment.
+          type: array
+          items:
+            $ref: '#/components/schemas/Vec3'
+          minItems: 3
+          maxItems: 3
+        surface_area:
+          description: m².
+          type: number
+          exclusiveMinimum: 0
+        hull_volume:
+          description: m³, of the convex hull.
+          type: number
+          exclusiveMinimum: 0
+        convexity:
+          description: volume / hull_volume.
+          type: number
+          minimum: 0
+          maximum: 1
+        mesh_confidence:
+          description: Fraction of the input points the mesh represents; meshes under 0.90 are refused.
+          type: number
+          minimum: 0
+          maximum: 1
+        parts:
+          description: Parts of the segmentation (1 when the object was not segmented).
+          type: integer
+          minimum: 1
+        points_in:
+          description: Points the body held, non-finite ones included.
+          type: integer
+          minimum: 0
+        points_used:
+          description: Points used after random reduction and denoising.
+          type: integer
+          minimum: 0
+    Mesh:
+      type: object
+      required: [vertices, faces]
+      additionalProperties: false
+      properties:
+        vertices:
+          type: array
+          items:
+            $ref: '#/components/schemas/Vec3'
+        faces:
+          description: Vertex index triples, counter-clockwise seen from outside.
+          type: array
+          items:
+            type: array
+            items:
+              type: integer
+              minimum: 0
+            minItems: 3
+            maxItems: 3
+    Extras:
+      description: Present when `include` asks for them.
+      type: object
+      properties:
+        mesh:
+          $ref: '#/components/schemas/Mesh'
+        part_of_face:
+          description: Index of the part every face belongs to.
+          type: array
+          items:
+            type: integer
+            minimum: 0
+        descriptor:
+          description: The 49 rotation-invariant 3-D Zernike norms F_nl, ordered by n then l.
+          type: array
+          items:
+            type: number
+          minItems: 49
+          maxItems: 49
+    AnalyzeResponse:
+      allOf:
+        - $ref: '#/components/schemas/ObjectFields'
+        - $ref: '#/components/schemas/Extras'
+        - type: object
+          required: [timings_ms]
+          properties:
+            timings_ms:
+              $ref: '#/components/schemas/Timings'
+      unevaluatedProperties: false
+    Object:
+      allOf:
+        - $ref: '#/components/schemas/ObjectFields'
+      unevaluatedProperties: false
+    Contact:
+      type: object
+      required: [position, normal]
+      additionalProperties: false
+      properties:
+        position:
+          $ref: '#/components/schemas/Vec3'
+        normal:
+          description: Outward unit surface normal.
+          allOf:
+            - $ref: '#/components/schemas/Vec3'
+    Hand:
+      type: object
+      required: [kind, position, orientation, spread, extension, collision_free]
+      additionalProperties: false
+      properties:
+        kind:
+          type: string
+          enum: [barrett]
+        position:
+          description: Centre of the palm surface.
+          allOf:
+            - $ref: '#/components/schemas/Vec3'
+        orientation:
+          description: Palm frame (z towards the object, x towards the thumb).
+          allOf:
+            - $ref: '#/components/schemas/Quaternion'
+        spread:
+          description: Spread angle, radians.
+          type: number
+        extension:
+          description: Finger extension, metres.
+          type: number
+        collision_free:
+          description: No part of the hand model intersects the object.
+          type: boolean
+    Grasp:
+      type: object
+      required: [contacts, quality, force_closure, center_of_mass, torque_radius, hand]
+      additionalProperties: false
+      properties:
+        contacts:
+          description: Three contacts; finger 0 is the thumb.
+          type: array
+          items:
+            $ref: '#/components/schemas/Contact'
+          minItems: 3
+          maxItems: 3
+        quality:
+          description: eps_L1 (Ferrari-Canny), 0 without force closure.
+          type: number
+          minimum: 0
+        force_closure:
+          type: boolean
+        center_of_mass:
+          description: The centre c the torques are taken about.
+          allOf:
+            - $ref: '#/components/schemas/Vec3'
+        torque_radius:
+          description: ρ, the largest distance from c to a mesh vertex, metres.
+          type: number
+          exclusiveMinimum: 0
+        hand:
+          description: '`null` with `hand=none`, or when the triplet is collinear.'
+          oneOf:
+            - $ref: '#/components/schemas/Hand'
+            - type: 'null'
+    GraspResponse:
+      allOf:
+        - $ref: '#/components/schemas/Extras'
+        - type: object
+          required: [case, source, experience_id, grasp, object, timings_ms]
+          properties:
+            case:
+              type: string
+              enum: [known, unknown_simple, unknown_complex]
+            source:
+              type: string
+              enum: [experience, search]
+            experience_id:
+              description: The experience entry used or stored; `null` when nothing was stored (`learn=false`).
+              type: [integer, 'null']
+            grasp:
+              $ref: '#/components/schemas/Grasp'
+            object:
+              $ref: '#/components/schemas/Object'
+            timings_ms:
+              $ref: '#/components/schemas/Timings'
+      unevaluatedProperties: false

@@ -1,0 +1,128 @@
+//! The one error type of the HTTP API and the only place where errors become statuses.
+//!
+//! Every error answer has the body `{"error": {"code": "...", "message": "..."}}` (and
+//! `"parameter"` for a bad query parameter); `code` is stable and machine-readable, `message`
+//! is lowercase prose for the operator.
+
+use axum::Json;
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use serde::Serialize;
+
+use crate::geometry::CloudError;
+use crate::io::ReadError;
+use crate::reconstruct::ReconstructError;
+use crate::service::{AnalysisError, PoolError, ServiceError};
+
+/// Why a request got no regular answer.
+#[derive(Debug, thiserror::Error)]
+pub enum ApiError {
+    /// `Content-Type` missing or not a cloud format graspd reads.
+    #[error("{}", match .content_type {
+        Some(ct) => format!("unsupported content type '{ct}': send application/json, application/x-ply, model/ply, application/x-pcd or text/plain"),
+        None => "missing content type: send application/json, application/x-ply, model/ply, application/x-pcd or text/plain".to_string(),
+    })]
+    UnsupportedMediaType { content_type: Option<String> },
+    /// A query parameter that is unknown, repeated or out of range.
+    #[error("query parameter '{name}': {message}")]
+    InvalidParameter { name: String, message: String },
+    /// The body is larger than `--max-body-mb`.
+    #[error("request body is larger than the limit of {limit} bytes")]
+    BodyTooLarge { limit: usize },
+    /// The body could not be received (the client stopped sending).
+    #[error("reading the request body: {0}")]
+    BodyRead(String),
+    /// A use case failed.
+    #[error(transparent)]
+    Service(#[from] ServiceError),
+    /// `GET /readyz` while the database does not answer.
+    #[error("not ready: {0}")]
+    NotReady(ServiceError),
+    /// No such route.
+    #[error("no route for {0}")]
+    NotFound(String),
+    /// The route exists, the method does not.
+    #[error("method {method} not allowed for {path}")]
+    MethodNotAllowed { method: String, path: String },
+}
+
+#[derive(Serialize)]
+struct ErrorBody<'a> {
+    error: ErrorDetail<'a>,
+}
+
+#[derive(Serialize)]
+struct ErrorDetail<'a> {
+    code: &'static str,
+    message: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    parameter: Option<&'a str>,
+}
+
+impl ApiError {
+    /// A bad query parameter.
+    pub fn parameter(name: impl Into<String>, message: impl Into<String>) -> Self {
+        Self::InvalidParameter { name: name.into(), message: message.into() }
+    }
+
+    /// The status and stable code of this error.
+    pub fn status_and_code(&self) -> (StatusCode, &'static str) {
+        use StatusCode as S;
+        match self {
+            Self::UnsupportedMediaType { .. } => (S::UNSUPPORTED_MEDIA_TYPE, "unsupported_media_type"),
+            Self::InvalidParameter { .. } => (S::UNPROCESSABLE_ENTITY, "invalid_parameter"),
+            Self::BodyTooLarge { .. } => (S::PAYLOAD_TOO_LARGE, "body_too_large"),
+            Self::BodyRead(_) => (S::BAD_REQUEST, "body_read_failed"),
+            Self::NotReady(_) => (S::SERVICE_UNAVAILABLE, "not_ready"),
+            Self::NotFound(_) => (S::NOT_FOUND, "not_found"),
+            Self::MethodNotAllowed { .. } => (S::METHOD_NOT_ALLOWED, "method_not_allowed"),
+            Self::Service(error) => match error {
+                ServiceError::Read(error) => match error.innermost() {
+                    ReadError::Cloud(CloudError::Empty { .. }) => (S::UNPROCESSABLE_ENTITY, "empty_cloud"),
+                    ReadError::Cloud(CloudError::NormalCountMismatch { .. }) => (S::UNPROCESSABLE_ENTITY, "invalid_cloud"),
+                    ReadError::UnknownFormat(_) => (S::UNSUPPORTED_MEDIA_TYPE, "unsupported_media_type"),
+                    _ => (S::BAD_REQUEST, "malformed_cloud"),
+                },
+                ServiceError::Analysis(error) => match error {
+                    AnalysisError::Reconstruct(ReconstructError::TooFewPoints(_)) => (S::UNPROCESSABLE_ENTITY, "too_few_points"),
+                    AnalysisError::Reconstruct(ReconstructError::Coplanar) => (S::UNPROCESSABLE_ENTITY, "coplanar_points"),
+                    AnalysisError::Reconstruct(ReconstructError::NoSurface) => (S::UNPROCESSABLE_ENTITY, "no_surface"),
+                    AnalysisError::Reconstruct(ReconstructError::LowConfidence { .. }) => (S::UNPROCESSABLE_ENTITY, "low_mesh_confidence"),
+                    AnalysisError::NoVolume => (S::UNPROCESSABLE_ENTITY, "no_volume"),
+                    AnalysisError::Cancelled => (S::SERVICE_UNAVAILABLE, "cancelled"),
+                },
+                ServiceError::Pool(error) => match error {
+                    PoolError::Busy { .. } => (S::SERVICE_UNAVAILABLE, "overloaded"),
+                    PoolError::DeadlineExceeded { .. } => (S::SERVICE_UNAVAILABLE, "deadline_exceeded"),
+                    PoolError::Closed => (S::SERVICE_UNAVAILABLE, "shutting_down"),
+                    PoolError::JobPanicked => (S::INTERNAL_SERVER_ERROR, "internal"),
+                },
+                ServiceError::Database(_) => (S::INTERNAL_SERVER_ERROR, "internal"),
+                ServiceError::NotImplemented(_) => (S::NOT_IMPLEMENTED, "not_implemented"),
+            },
+        }
+    }
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        let (status, code) = self.status_and_code();
+        let message = self.to_string();
+        if status.is_server_error() {
+            tracing::warn!(status = status.as_u16(), code, "{message}");
+        } else {
+            tracing::info!(status = status.as_u16(), code, "{message}");
+        }
+        let parameter = match &self {
+            Self::InvalidParameter { name, .. } => Some(name.as_str()),
+            _ => None,
+        };
+        let body = ErrorBody { error: ErrorDetail { code, message, parameter } };
+        let mut response = (status, Json(body)).into_response();
+        if let Self::Service(ServiceError::Pool(PoolError::Busy { retry_after, .. })) = &self {
+            let seconds = retry_after.as_secs().max(1);
+            response.headers_mut().insert(header::RETRY_AFTER, HeaderValue::from(seconds));
+        }
+        response
+    }
+}

@@ -1,0 +1,132 @@
+//! The query parameters of the planning routes, parsed into validated requests; a parameter
+//! that is unknown, repeated or out of range is a 422 that names it.
+
+use std::collections::BTreeMap;
+use std::str::FromStr;
+
+use axum::extract::{FromRequestParts, Query};
+use axum::http::request::Parts;
+
+use super::ApiError;
+use crate::service::{AnalyzeRequest, GraspRequest, Hand};
+
+/// The parameters of a query by name, each at most once, each one the route knows.
+struct Params(BTreeMap<String, String>);
+
+impl Params {
+    fn parse(parts: &Parts, known: &[&str]) -> Result<Self, ApiError> {
+        let Query(pairs) = Query::<Vec<(String, String)>>::try_from_uri(&parts.uri)
+            .map_err(|e| ApiError::parameter("query", format!("malformed query string: {e}")))?;
+        let mut params = BTreeMap::new();
+        for (name, value) in pairs {
+            if !known.contains(&name.as_str()) {
+                return Err(ApiError::parameter(name, format!("unknown parameter; this route takes {}", known.join(", "))));
+            }
+            if params.contains_key(&name) {
+                return Err(ApiError::parameter(name, "given more than once"));
+            }
+            params.insert(name, value);
+        }
+        Ok(Self(params))
+    }
+
+    /// The parameter parsed as `T`, when given.
+    fn parsed<T: FromStr>(&self, name: &str, expected: &str) -> Result<Option<T>, ApiError> {
+        self.0
+            .get(name)
+            .map(|v| v.trim().parse::<T>().map_err(|_| ApiError::parameter(name, format!("expected {expected}, got '{v}'"))))
+            .transpose()
+    }
+
+    /// A number that must pass `valid`.
+    fn number(&self, name: &str, default: f64, valid: fn(f64) -> bool, expected: &str) -> Result<f64, ApiError> {
+        match self.parsed::<f64>(name, expected)? {
+            None => Ok(default),
+            Some(x) if valid(x) => Ok(x),
+            Some(_) => Err(ApiError::parameter(name, format!("expected {expected}, got '{}'", self.0[name]))),
+        }
+    }
+
+    fn boolean(&self, name: &str, default: bool) -> Result<bool, ApiError> {
+        match self.0.get(name).map(|v| v.trim().to_ascii_lowercase()) {
+            None => Ok(default),
+            Some(v) if v == "true" || v == "1" => Ok(true),
+            Some(v) if v == "false" || v == "0" => Ok(false),
+            Some(_) => Err(ApiError::parameter(name, format!("expected true or false, got '{}'", self.0[name]))),
+        }
+    }
+
+    /// `include=mesh,parts,descriptor` (any subset, any order): the three flags.
+    fn include(&self) -> Result<[bool; 3], ApiError> {
+        let mut flags = [false; 3];
+        let Some(list) = self.0.get("include") else { return Ok(flags) };
+        for item in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+            match item {
+                "mesh" => flags[0] = true,
+                "parts" => flags[1] = true,
+                "descriptor" => flags[2] = true,
+                other => {
+                    return Err(ApiError::parameter("include", format!("unknown item '{other}'; expected a comma list of mesh, parts, descriptor")));
+                }
+            }
+        }
+        Ok(flags)
+    }
+}
+
+/// The validated query of `POST /v1/analyze`.
+#[derive(Debug, Clone)]
+pub struct AnalyzeQuery(pub AnalyzeRequest);
+
+impl<S: Send + Sync> FromRequestParts<S> for AnalyzeQuery {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(parts: &mut Parts, _: &S) -> Result<Self, ApiError> {
+        let params = Params::parse(parts, &["seed", "include"])?;
+        let [include_mesh, include_parts, include_descriptor] = params.include()?;
+        Ok(Self(AnalyzeRequest {
+            seed: params.parsed("seed", "an integer from 0 to 2^64-1")?.unwrap_or(0),
+            include_mesh,
+            include_parts,
+            include_descriptor,
+        }))
+    }
+}
+
+/// Most samples one request may ask for: 25× the paper's N, a few seconds of search.
+pub const MAX_SAMPLES: usize = 10_000;
+
+/// The validated query of `POST /v1/grasp`.
+#[derive(Debug, Clone)]
+pub struct GraspQuery(pub GraspRequest);
+
+impl<S: Send + Sync> FromRequestParts<S> for GraspQuery {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(parts: &mut Parts, _: &S) -> Result<Self, ApiError> {
+        let params = Params::parse(parts, &["hand", "mu", "samples", "threshold", "seed", "learn", "include"])?;
+        let defaults = GraspRequest::default();
+        let hand = match params.0.get("hand").map(String::as_str) {
+            None => defaults.hand,
+            Some("barrett") => Hand::Barrett,
+            Some("none") => Hand::None,
+            Some(other) => return Err(ApiError::parameter("hand", format!("expected barrett or none, got '{other}'"))),
+        };
+        let samples = params.parsed::<usize>("samples", &format!("an integer from 1 to {MAX_SAMPLES}"))?.unwrap_or(defaults.samples);
+        if !(1..=MAX_SAMPLES).contains(&samples) {
+            return Err(ApiError::parameter("samples", format!("expected an integer from 1 to {MAX_SAMPLES}, got {samples}")));
+        }
+        let [include_mesh, include_parts, include_descriptor] = params.include()?;
+        Ok(Self(GraspRequest {
+            hand,
+            mu: params.number("mu", defaults.mu, |x| x.is_finite() && x >= 0.0, "a finite number >= 0")?,
+            samples,
+            threshold: params.number("threshold", defaults.threshold, |x| x >= 0.0, "a number >= 0 (inf runs all samples)")?,
+            seed: params.parsed("seed", "an integer from 0 to 2^64-1")?.unwrap_or(defaults.seed),
+            learn: params.boolean("learn", defaults.learn)?,
+            include_mesh,
+            include_parts,
+            include_descriptor,
+        }))
+    }
+}

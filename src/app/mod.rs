@@ -1,0 +1,97 @@
+//! Building and running the server: settings, database, worker pool, router, listener.
+//!
+//! Tests start it for real: `Application::build(config)` with `listen` on port 0 and a
+//! temporary database, then `address()` and `run_until(shutdown)` on a spawned task.
+
+mod config;
+mod database;
+mod shutdown_signal;
+
+use std::future::Future;
+use std::net::SocketAddr;
+use std::time::Duration;
+
+use tokio::net::TcpListener;
+
+use crate::api::{AppState, router};
+use crate::service::{PoolConfig, Service, WorkerPool};
+use crate::telemetry::Metrics;
+
+pub use config::{ConfigError, ConfigLayer, DEFAULT_DEADLINE_MS, DEFAULT_MAX_BODY_MB, ServeConfig};
+pub use database::open_database;
+pub use shutdown_signal::shutdown_signal;
+
+/// How long shutdown waits for cancelled planning jobs to stop after the last response.
+const DRAIN_PATIENCE: Duration = Duration::from_secs(10);
+
+/// Why the server did not start.
+#[derive(Debug, thiserror::Error)]
+pub enum StartError {
+    #[error("opening database {path}: {source}")]
+    Database { path: String, source: sqlx::Error },
+    #[error("listening on {address}: {source}")]
+    Listen { address: SocketAddr, source: std::io::Error },
+}
+
+/// A server bound to its address, not yet serving.
+#[derive(Debug)]
+pub struct Application {
+    listener: TcpListener,
+    address: SocketAddr,
+    state: AppState,
+}
+
+impl Application {
+    /// Opens and migrates the database, builds the pool and the router, and binds the listener.
+    pub async fn build(config: ServeConfig) -> Result<Self, StartError> {
+        let database = open_database(&config.database).await.map_err(|source| StartError::Database {
+            path: config.database.display().to_string(),
+            source,
+        })?;
+        let metrics = Metrics::new();
+        let pool_config = PoolConfig { workers: config.workers, queue: config.queue, deadline: config.deadline };
+        let pool = WorkerPool::new(pool_config, metrics.clone());
+        let service = Service::new(pool, database, metrics);
+        let listener = TcpListener::bind(config.listen)
+            .await
+            .map_err(|source| StartError::Listen { address: config.listen, source })?;
+        let address = listener
+            .local_addr()
+            .map_err(|source| StartError::Listen { address: config.listen, source })?;
+        let state = AppState { service, max_body_bytes: config.max_body_bytes };
+        Ok(Self { listener, address, state })
+    }
+
+    /// The address the server listens on (the real port when `listen` asked for port 0).
+    pub fn address(&self) -> SocketAddr {
+        self.address
+    }
+
+    /// Serves until SIGINT or SIGTERM, then finishes the requests in flight.
+    pub async fn run_until_stopped(self) -> std::io::Result<()> {
+        self.run_until(shutdown_signal()).await
+    }
+
+    /// Serves until `shutdown` resolves, then stops accepting connections, lets the requests
+    /// in flight finish, waits for cancelled jobs to stop and closes the database.
+    pub async fn run_until(self, shutdown: impl Future<Output = ()> + Send + 'static) -> std::io::Result<()> {
+        let Self { listener, address, state } = self;
+        let config = state.service.pool().config();
+        tracing::info!(
+            %address,
+            workers = config.workers,
+            queue = config.queue,
+            deadline_ms = config.deadline.as_millis() as u64,
+            max_body_bytes = state.max_body_bytes,
+            "graspd listening"
+        );
+        let app = router(state.clone());
+        axum::serve(listener, app).with_graceful_shutdown(shutdown).await?;
+        if !state.service.pool().drain(DRAIN_PATIENCE).await {
+            tracing::warn!("planning jobs still running after {} s; exiting anyway", DRAIN_PATIENCE.as_secs());
+        }
+        state.service.close().await;
+        tracing::info!("graspd stopped");
+        Ok(())
+    }
+}

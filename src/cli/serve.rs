@@ -1,0 +1,68 @@
+//! `graspd serve`: settings from flags, `GRASPD_*` variables and `--config FILE` (TOML), then
+//! the server until SIGINT or SIGTERM.
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+
+use clap::Args;
+
+use crate::app::{Application, ConfigLayer};
+use crate::telemetry::{LogFormat, init_logging};
+
+/// Flags of `graspd serve`; each has a `GRASPD_*` variable and a config-file key, and wins
+/// over both.
+#[derive(Debug, Args)]
+pub struct ServeArgs {
+    /// Address to listen on [default: 127.0.0.1:8080]
+    #[arg(long, env = "GRASPD_LISTEN")]
+    listen: Option<SocketAddr>,
+    /// SQLite database file, created and migrated on first start [default: graspd.db]
+    #[arg(long, env = "GRASPD_DB")]
+    db: Option<PathBuf>,
+    /// Planning jobs at once [default: number of cores]
+    #[arg(long, env = "GRASPD_WORKERS")]
+    workers: Option<usize>,
+    /// Requests that may wait for a worker; beyond, 503 at once [default: 2 x workers]
+    #[arg(long, env = "GRASPD_QUEUE")]
+    queue: Option<usize>,
+    /// Deadline of a planning request, milliseconds [default: 30000]
+    #[arg(long, env = "GRASPD_DEADLINE_MS")]
+    deadline_ms: Option<u64>,
+    /// Largest request body, MiB [default: 64]
+    #[arg(long, env = "GRASPD_MAX_BODY_MB")]
+    max_body_mb: Option<usize>,
+    /// Log format: human or json [default: human]
+    #[arg(long, env = "GRASPD_LOG_FORMAT")]
+    log_format: Option<LogFormat>,
+    /// TOML file with any of the settings above (keys as the flags, with underscores)
+    #[arg(long, env = "GRASPD_CONFIG")]
+    config: Option<PathBuf>,
+}
+
+/// Runs the server on a multi-threaded runtime until it is stopped.
+pub fn run(args: ServeArgs) -> Result<(), String> {
+    let file = match &args.config {
+        Some(path) => ConfigLayer::from_file(path).map_err(|e| e.to_string())?,
+        None => ConfigLayer::default(),
+    };
+    let given = ConfigLayer {
+        listen: args.listen,
+        db: args.db,
+        workers: args.workers,
+        queue: args.queue,
+        deadline_ms: args.deadline_ms,
+        max_body_mb: args.max_body_mb,
+        log_format: args.log_format,
+    };
+    let config = given.over(file).resolve().map_err(|e| e.to_string())?;
+    init_logging(config.log_format);
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .thread_name("graspd-async")
+        .build()
+        .map_err(|e| format!("starting the runtime: {e}"))?;
+    runtime.block_on(async {
+        let app = Application::build(config).await.map_err(|e| e.to_string())?;
+        app.run_until_stopped().await.map_err(|e| format!("serving: {e}"))
+    })
+}

@@ -1,0 +1,49 @@
+//! Use case of `POST /v1/analyze`: a cloud's bytes in, the object's analysis out; nothing
+//! stored.
+
+use crate::io::{CloudFormat, read_cloud};
+
+use super::interim_analysis::{AnalyzeOptions, analyze};
+use super::{Admission, Analysis, Service, ServiceError};
+
+/// What `POST /v1/analyze` asks for, validated.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct AnalyzeRequest {
+    /// Seed of the random reduction of clouds over 10,000 points. Default 0.
+    pub seed: u64,
+    /// `include=mesh`: return the mesh.
+    pub include_mesh: bool,
+    /// `include=parts`: return the part of every face.
+    pub include_parts: bool,
+    /// `include=descriptor`: return the 49 Zernike norms.
+    pub include_descriptor: bool,
+}
+
+impl Service {
+    /// Parses `body` as a cloud in `format` and analyses it, both on a worker of the pool
+    /// (`admission`, taken before the body was read) within the request's deadline.
+    pub async fn analyze_object(
+        &self,
+        admission: Admission,
+        body: bytes::Bytes,
+        format: CloudFormat,
+        request: AnalyzeRequest,
+    ) -> Result<Analysis, ServiceError> {
+        let options = AnalyzeOptions {
+            seed: request.seed,
+            include_mesh: request.include_mesh,
+            include_parts: request.include_parts,
+        };
+        let job = move |cancel: &super::CancelFlag| -> Result<Analysis, ServiceError> {
+            let cloud = tracing::info_span!("read_cloud", format = %format, bytes = body.len())
+                .in_scope(|| read_cloud(&body, format))?;
+            drop(body);
+            Ok(analyze(&cloud, &options, cancel)?)
+        };
+        let analysis = admission.run(job).await??;
+        for (stage, ms) in &analysis.timings_ms {
+            self.metrics.record_stage(stage, *ms);
+        }
+        Ok(analysis)
+    }
+}
