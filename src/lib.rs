@@ -4,8 +4,13 @@
 //! Learning from Experience" (see `SPEC.md`):
 //! - [`geometry`]: the base every stage uses (clouds, meshes, hulls, mass properties, Delaunay);
 //! - [`io`]: reading clouds (JSON, PLY, PCD, XYZ) and reading and writing meshes;
-//! - [`reconstruct`]: the closed mesh through the points (paper II-C).
+//! - [`cloud`]: preprocessing: reduction, denoising, decimation, interpolation (paper II-A, II-B);
+//! - [`reconstruct`]: the closed mesh through the points (paper II-C);
+//! - [`planner`]: runs the stages in order for each case of the paper's Table I.
 
+pub mod cli;
+pub mod cloud;
 pub mod geometry;
 pub mod io;
+pub mod planner;
 pub mod reconstruct;

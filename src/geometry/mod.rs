@@ -3,11 +3,13 @@
 //!
 //! One scalar type for the whole crate: [`Real`] (`f64`), metres.
 
+mod convex_hull;
 mod delaunay3;
 mod mass_properties;
 mod point_cloud;
 mod tri_mesh;
 
+pub use convex_hull::{HullError, convex_hull};
 pub use delaunay3::{Delaunay3, DelaunayError, NO_TET, Tet};
 pub use mass_properties::{MassProperties, principal_axes};
 pub use point_cloud::{CloudError, PointCloud, bounding_box};

@@ -1,0 +1,98 @@
+//! Constant-density decimation (paper II-B1, eq. (1), `SPEC.md` step 4).
+//!
+//! Every kept point removes its neighbours within `rad = sqrt(area(hull(O)) / (k·n))`, so the
+//! output has about the same spacing everywhere and all faces of the mesh are of similar
+//! size. The radius is adjusted until the output holds n ± 5 % points.
+
+use kiddo::SquaredEuclidean;
+
+use super::neighbours::kd_tree;
+use crate::geometry::{PointCloud, Real};
+
+/// Parameters of the decimation; the defaults are the paper's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DecimateOptions {
+    /// Points to keep, n (default 2000, paper V-B).
+    pub target: usize,
+    /// The empirical factor k of eq. (1) (default 2.43).
+    pub k: Real,
+    /// Accepted relative deviation from `target` (default 0.05).
+    pub tolerance: Real,
+}
+
+impl Default for DecimateOptions {
+    fn default() -> Self {
+        Self { target: 2000, k: 2.43, tolerance: 0.05 }
+    }
+}
+
+/// Thins `cloud` to about `options.target` points of constant density. `hull_area` is the
+/// surface area of the cloud's convex hull, m². Clouds already within the tolerance of the
+/// target, or smaller, are returned whole.
+pub fn decimate(cloud: &PointCloud, hull_area: Real, options: &DecimateOptions) -> PointCloud {
+    let n = options.target as Real;
+    let (low, high) = ((n * (1.0 - options.tolerance)).ceil() as usize, (n * (1.0 + options.tolerance)).floor() as usize);
+    if cloud.len() <= high || options.target == 0 {
+        return cloud.clone();
+    }
+    let tree = kd_tree(cloud.points());
+    let mut rad = (hull_area / (options.k * n)).sqrt(); // eq. (1)
+    if !(rad.is_finite() && rad > 0.0) {
+        rad = cloud.bounding_box_diagonal() / n.sqrt();
+    }
+    // The kept count falls as the radius grows: bracket the target, then bisect.
+    let (mut too_small, mut too_large): (Option<Real>, Option<Real>) = (None, None);
+    let mut best = Vec::new();
+    for _ in 0..24 {
+        let kept = filter(cloud, &tree, rad);
+        if (low..=high).contains(&kept.len()) {
+            return cloud.select(&kept);
+        }
+        if best.is_empty() || kept.len().abs_diff(options.target) < best.len().abs_diff(options.target) {
+            best = kept.clone();
+        }
+        if kept.len() > high {
+            too_small = Some(rad);
+        } else {
+            too_large = Some(rad);
+        }
+        rad = match (too_small, too_large) {
+            (Some(a), Some(b)) => 0.5 * (a + b),
+            // Density is about 1/rad²: scale towards the target.
+            _ => rad * (kept.len().max(1) as Real / n).sqrt(),
+        };
+    }
+    cloud.select(&best)
+}
+
+/// One pass of the filter: visit points in order; each point not yet removed is kept and
+/// removes its neighbours within `rad`.
+fn filter(cloud: &PointCloud, tree: &kiddo::ImmutableKdTree<f64, 3>, rad: Real) -> Vec<usize> {
+    let mut removed = vec![false; cloud.len()];
+    let mut kept = Vec::new();
+    for (i, p) in cloud.points().iter().enumerate() {
+        if removed[i] {
+            continue;
+        }
+        kept.push(i);
+        let neighbours = tree.query(&[p.x, p.y, p.z]).within::<SquaredEuclidean<f64>>(rad * rad).unsorted().execute();
+        for neighbour in neighbours {
+            removed[neighbour.item as usize] = true;
+        }
+    }
+    kept
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Point;
+
+    #[test]
+    fn a_dense_sheet_is_thinned_to_the_target_within_five_percent() {
+        let points: Vec<Point> = (0..200 * 200).map(|i| Point::new((i % 200) as Real * 0.01, (i / 200) as Real * 0.01, 0.0)).collect();
+        let cloud = PointCloud::new(points, None).unwrap();
+        let out = decimate(&cloud, 2.0 * 1.99 * 1.99, &DecimateOptions::default());
+        assert!((1900..=2100).contains(&out.len()), "{}", out.len());
+    }
+}

@@ -1,0 +1,14 @@
+//! Point-cloud preprocessing (paper section II-A and II-B, `SPEC.md` steps 2–5): random
+//! reduction of dense clouds, kNN denoising, constant-density decimation, and interpolation of
+//! sparse clouds through their mesh.
+
+mod decimate;
+mod denoise;
+mod interpolate;
+mod neighbours;
+mod random_reduction;
+
+pub use decimate::{DecimateOptions, decimate};
+pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
+pub use interpolate::{InterpolateOptions, interpolate};
+pub use random_reduction::random_reduction;

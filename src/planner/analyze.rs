@@ -1,0 +1,144 @@
+//! Object analysis: from a cloud to a closed mesh and its measures (`SPEC.md` steps 2–8).
+
+use serde::Serialize;
+
+use super::{Cancel, PlanError, Timings};
+use crate::cloud::{DecimateOptions, DenoiseOptions, InterpolateOptions, decimate, denoise, interpolate, long_face_vertices, random_reduction};
+use crate::geometry::{MassProperties, PointCloud, Real, TriMesh, convex_hull};
+use crate::reconstruct::{ReconstructOptions, Reconstruction, confidence, reconstruct};
+
+/// Parameters of the analysis; every default is the paper's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalyzeOptions {
+    /// Seed of every random choice, so that the same request gives the same answer.
+    pub seed: u64,
+    /// Clouds larger than this are randomly reduced first (default 10,000; paper VI).
+    pub max_points: usize,
+    /// Clouds with fewer points, after cleaning, are rejected (default 20).
+    pub min_points: usize,
+    pub denoise: DenoiseOptions,
+    pub decimate: DecimateOptions,
+    pub interpolate: InterpolateOptions,
+    pub reconstruct: ReconstructOptions,
+}
+
+impl Default for AnalyzeOptions {
+    fn default() -> Self {
+        Self {
+            seed: 0,
+            max_points: 10_000,
+            min_points: 20,
+            denoise: DenoiseOptions::default(),
+            decimate: DecimateOptions::default(),
+            interpolate: InterpolateOptions::default(),
+            reconstruct: ReconstructOptions::default(),
+        }
+    }
+}
+
+/// The measures of the object, as the `object` of the HTTP contract.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ObjectReport {
+    /// m³.
+    pub volume: Real,
+    /// Metres, in the cloud's frame.
+    pub center_of_mass: [Real; 3],
+    /// Unit axes (rows) sorted by ascending principal moment, right-handed.
+    pub principal_axes: [[Real; 3]; 3],
+    /// m².
+    pub surface_area: Real,
+    /// Volume of the mesh's convex hull, m³.
+    pub hull_volume: Real,
+    /// volume / hull_volume, in [0, 1] (eq. (2)).
+    pub convexity: Real,
+    /// Fraction of the points the mesh represents.
+    pub mesh_confidence: Real,
+    /// Graspable parts (1 until segmentation runs).
+    pub parts: usize,
+    /// Points received, including the non-finite ones dropped.
+    pub points_in: usize,
+    /// Points the mesh was built from.
+    pub points_used: usize,
+}
+
+/// Everything the analysis found; later stages take the mesh and mass properties from here.
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    pub object: ObjectReport,
+    pub mesh: TriMesh,
+    pub mass: MassProperties,
+    pub timings: Timings,
+}
+
+/// Analyses one object's cloud: reduction, denoising, decimation or interpolation, the mesh,
+/// and its measures.
+pub fn analyze(cloud: &PointCloud, options: &AnalyzeOptions, cancel: &Cancel) -> Result<Analysis, PlanError> {
+    let mut timings = Timings::default();
+    let points_in = cloud.len() + cloud.dropped_non_finite();
+    let reduced = timings.time("reduce", || random_reduction(cloud, options.max_points, options.seed));
+    let (clean, _) = timings.time("denoise", || denoise(&reduced, &options.denoise));
+    if clean.len() < options.min_points {
+        return Err(PlanError::TooFewPoints { found: clean.len(), needed: options.min_points });
+    }
+    cancel.check()?;
+    let hull = timings.time("hull", || convex_hull(clean.points())).map_err(|_| PlanError::Coplanar)?;
+    let hull_area = hull.surface_area();
+    let target = options.decimate.target as Real;
+    let sparse = (clean.len() as Real) < target * (1.0 - options.decimate.tolerance);
+    let samples = if sparse {
+        // Paper II-B2: mesh the sparse cloud, subdivide its triangles, then decimate.
+        let rough_options = ReconstructOptions { min_confidence: 0.0, ..options.reconstruct.clone() };
+        let rough = timings.time("mesh", || reconstruct(&clean, &rough_options))?;
+        cancel.check()?;
+        let dense = timings.time("interpolate", || interpolate(&rough.mesh, &options.interpolate));
+        let dense = dense.ok_or(PlanError::TooFewPoints { found: clean.len(), needed: options.min_points })?;
+        timings.time("decimate", || decimate(&dense, hull_area, &options.decimate))
+    } else {
+        timings.time("decimate", || decimate(&clean, hull_area, &options.decimate))
+    };
+    cancel.check()?;
+
+    let mut built = timings.time("mesh", || reconstruct(&samples, &options.reconstruct))?;
+    // Paper II-A: points that only long faces reach are residual noise; drop them and re-close.
+    let spikes = long_face_vertices(&built.mesh);
+    let samples = if spikes.is_empty() {
+        samples
+    } else {
+        let mut drop = vec![false; samples.len()];
+        for &v in &spikes {
+            drop[built.vertex_source[v as usize] as usize] = true;
+        }
+        let keep: Vec<usize> = (0..samples.len()).filter(|&i| !drop[i]).collect();
+        let kept = samples.select(&keep);
+        built = timings.time("mesh", || reconstruct(&kept, &options.reconstruct))?;
+        kept
+    };
+    let Reconstruction { mesh, confidence: mut mesh_confidence, .. } = built;
+    if sparse {
+        // The interpolated points lie on the rough mesh by construction: judge the final mesh
+        // by the points that were measured.
+        mesh_confidence = timings.time("mesh", || confidence(&mesh, &[], clean.points(), options.reconstruct.confidence_tolerance));
+    }
+    cancel.check()?;
+
+    let (mass, hull_volume) = timings.time("measure", || {
+        let mass = MassProperties::of(&mesh);
+        let hull_volume = convex_hull(&mesh.vertices).ok().and_then(|h| MassProperties::of(&h)).map(|m| m.volume);
+        (mass, hull_volume)
+    });
+    let mass = mass.ok_or(PlanError::Mesh(crate::reconstruct::ReconstructError::NoSurface))?;
+    let hull_volume = hull_volume.unwrap_or(mass.volume).max(mass.volume);
+    let object = ObjectReport {
+        volume: mass.volume,
+        center_of_mass: mass.center_of_mass.coords.into(),
+        principal_axes: mass.principal_axes.map(|a| a.into()),
+        surface_area: mesh.surface_area(),
+        hull_volume,
+        convexity: (mass.volume / hull_volume).clamp(0.0, 1.0),
+        mesh_confidence,
+        parts: 1,
+        points_in,
+        points_used: samples.len(),
+    };
+    Ok(Analysis { object, mesh, mass, timings })
+}
