@@ -73,21 +73,36 @@ pub fn run() -> ExitCode {
 fn run_analyze(args: AnalyzeArgs) -> Result<Value, String> {
     let mesh_format = match &args.mesh_out {
         Some(path) => {
-            let extension = path.extension().and_then(|e| e.to_str()).unwrap_or_default();
-            Some(MeshFormat::from_extension(extension).ok_or_else(|| format!("{}: --mesh-out takes a .ply or .obj file", path.display()))?)
+            let extension = path
+                .extension()
+                .and_then(|e| e.to_str())
+                .unwrap_or_default();
+            Some(MeshFormat::from_extension(extension).ok_or_else(|| {
+                format!("{}: --mesh-out takes a .ply or .obj file", path.display())
+            })?)
         }
         None => None,
     };
     let cloud = read_cloud_file(&args.file, args.format).map_err(|e| e.to_string())?;
-    let options = AnalyzeOptions { seed: args.seed, ..AnalyzeOptions::default() };
-    let analysis = analyze(&cloud, &options, &Cancel::new()).map_err(|e| format!("{}: {e}", args.file.display()))?;
+    let options = AnalyzeOptions {
+        seed: args.seed,
+        ..AnalyzeOptions::default()
+    };
+    let analysis = analyze(&cloud, &options, &Cancel::new())
+        .map_err(|e| format!("{}: {e}", args.file.display()))?;
     if let (Some(path), Some(format)) = (&args.mesh_out, mesh_format) {
-        std::fs::write(path, write_mesh(&analysis.mesh, format)).map_err(|e| format!("writing {}: {e}", path.display()))?;
+        std::fs::write(path, write_mesh(&analysis.mesh, format))
+            .map_err(|e| format!("writing {}: {e}", path.display()))?;
     }
     let mut output = serde_json::to_value(&analysis.object).map_err(|e| e.to_string())?;
     output["timings_ms"] = serde_json::to_value(&analysis.timings).map_err(|e| e.to_string())?;
     if args.include.contains(&Include::Mesh) {
-        let vertices: Vec<[f64; 3]> = analysis.mesh.vertices.iter().map(|p| [p.x, p.y, p.z]).collect();
+        let vertices: Vec<[f64; 3]> = analysis
+            .mesh
+            .vertices
+            .iter()
+            .map(|p| [p.x, p.y, p.z])
+            .collect();
         output["mesh"] = json!({ "vertices": vertices, "faces": analysis.mesh.faces });
     }
     Ok(output)

@@ -15,7 +15,13 @@ fn table(kind: &str, strip_normals: bool) {
             cloud = PointCloud::new(cloud.points().to_vec(), None).unwrap();
         }
         let started = std::time::Instant::now();
-        let result = reconstruct(&cloud, &ReconstructOptions { min_confidence: 0.0, ..Default::default() });
+        let result = reconstruct(
+            &cloud,
+            &ReconstructOptions {
+                min_confidence: 0.0,
+                ..Default::default()
+            },
+        );
         let ms = started.elapsed().as_secs_f64() * 1e3;
         match result {
             Ok(r) => {
@@ -34,7 +40,11 @@ fn table(kind: &str, strip_normals: bool) {
         }
     }
     errors.sort_by(f64::total_cmp);
-    eprintln!("== {kind} strip {strip_normals}: median vol err {:.4}\n{}", errors[errors.len() / 2], rows.join("\n"));
+    eprintln!(
+        "== {kind} strip {strip_normals}: median vol err {:.4}\n{}",
+        errors[errors.len() / 2],
+        rows.join("\n")
+    );
 }
 
 #[test]

@@ -22,7 +22,11 @@ pub struct DecimateOptions {
 
 impl Default for DecimateOptions {
     fn default() -> Self {
-        Self { target: 2000, k: 2.43, tolerance: 0.05 }
+        Self {
+            target: 2000,
+            k: 2.43,
+            tolerance: 0.05,
+        }
     }
 }
 
@@ -31,7 +35,10 @@ impl Default for DecimateOptions {
 /// target, or smaller, are returned whole.
 pub fn decimate(cloud: &PointCloud, hull_area: Real, options: &DecimateOptions) -> PointCloud {
     let n = options.target as Real;
-    let (low, high) = ((n * (1.0 - options.tolerance)).ceil() as usize, (n * (1.0 + options.tolerance)).floor() as usize);
+    let (low, high) = (
+        (n * (1.0 - options.tolerance)).ceil() as usize,
+        (n * (1.0 + options.tolerance)).floor() as usize,
+    );
     if cloud.len() <= high || options.target == 0 {
         return cloud.clone();
     }
@@ -48,7 +55,9 @@ pub fn decimate(cloud: &PointCloud, hull_area: Real, options: &DecimateOptions) 
         if (low..=high).contains(&kept.len()) {
             return cloud.select(&kept);
         }
-        if best.is_empty() || kept.len().abs_diff(options.target) < best.len().abs_diff(options.target) {
+        if best.is_empty()
+            || kept.len().abs_diff(options.target) < best.len().abs_diff(options.target)
+        {
             best = kept.clone();
         }
         if kept.len() > high {
@@ -75,7 +84,11 @@ fn filter(cloud: &PointCloud, tree: &kiddo::ImmutableKdTree<f64, 3>, rad: Real) 
             continue;
         }
         kept.push(i);
-        let neighbours = tree.query(&[p.x, p.y, p.z]).within::<SquaredEuclidean<f64>>(rad * rad).unsorted().execute();
+        let neighbours = tree
+            .query(&[p.x, p.y, p.z])
+            .within::<SquaredEuclidean<f64>>(rad * rad)
+            .unsorted()
+            .execute();
         for neighbour in neighbours {
             removed[neighbour.item as usize] = true;
         }
@@ -90,7 +103,9 @@ mod tests {
 
     #[test]
     fn a_dense_sheet_is_thinned_to_the_target_within_five_percent() {
-        let points: Vec<Point> = (0..200 * 200).map(|i| Point::new((i % 200) as Real * 0.01, (i / 200) as Real * 0.01, 0.0)).collect();
+        let points: Vec<Point> = (0..200 * 200)
+            .map(|i| Point::new((i % 200) as Real * 0.01, (i / 200) as Real * 0.01, 0.0))
+            .collect();
         let cloud = PointCloud::new(points, None).unwrap();
         let out = decimate(&cloud, 2.0 * 1.99 * 1.99, &DecimateOptions::default());
         assert!((1900..=2100).contains(&out.len()), "{}", out.len());

@@ -25,7 +25,11 @@ pub struct DenoiseOptions {
 
 impl Default for DenoiseOptions {
     fn default() -> Self {
-        Self { neighbours: 10, isolation_factor: 3.0, max_isolated_ratio: 0.99 }
+        Self {
+            neighbours: 10,
+            isolation_factor: 3.0,
+            max_isolated_ratio: 0.99,
+        }
     }
 }
 
@@ -50,7 +54,9 @@ pub fn denoise(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usi
         })
         .collect();
     let mean = sums.iter().sum::<Real>() / sums.len() as Real;
-    let keep: Vec<usize> = (0..sums.len()).filter(|&i| sums[i] <= options.isolation_factor * mean).collect();
+    let keep: Vec<usize> = (0..sums.len())
+        .filter(|&i| sums[i] <= options.isolation_factor * mean)
+        .collect();
     let isolated = sums.len() - keep.len();
     let ratio = isolated as Real / sums.len() as Real;
     if isolated == 0 || ratio >= options.max_isolated_ratio || keep.is_empty() {
@@ -66,7 +72,9 @@ pub fn long_face_vertices(mesh: &TriMesh) -> Vec<u32> {
     if mesh.faces.is_empty() {
         return Vec::new();
     }
-    let perimeters: Vec<Real> = (0..mesh.faces.len()).map(|f| mesh.face_perimeter(f)).collect();
+    let perimeters: Vec<Real> = (0..mesh.faces.len())
+        .map(|f| mesh.face_perimeter(f))
+        .collect();
     let mean = perimeters.iter().sum::<Real>() / perimeters.len() as Real;
     let mut short = vec![false; mesh.vertices.len()];
     let mut used = vec![false; mesh.vertices.len()];
@@ -76,7 +84,9 @@ pub fn long_face_vertices(mesh: &TriMesh) -> Vec<u32> {
             short[v as usize] |= perimeter <= 2.0 * mean;
         }
     }
-    (0..mesh.vertices.len() as u32).filter(|&v| used[v as usize] && !short[v as usize]).collect()
+    (0..mesh.vertices.len() as u32)
+        .filter(|&v| used[v as usize] && !short[v as usize])
+        .collect()
 }
 
 #[cfg(test)]
@@ -86,7 +96,9 @@ mod tests {
 
     #[test]
     fn far_outliers_are_removed_and_the_surface_kept() {
-        let mut points: Vec<Point> = (0..400).map(|i| Point::new((i % 20) as Real, (i / 20) as Real, 0.0)).collect();
+        let mut points: Vec<Point> = (0..400)
+            .map(|i| Point::new((i % 20) as Real, (i / 20) as Real, 0.0))
+            .collect();
         points.push(Point::new(100.0, 100.0, 100.0));
         points.push(Point::new(-80.0, 50.0, 30.0));
         let cloud = PointCloud::new(points, None).unwrap();

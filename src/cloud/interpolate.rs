@@ -17,7 +17,10 @@ pub struct InterpolateOptions {
 
 impl Default for InterpolateOptions {
     fn default() -> Self {
-        Self { target: 2000, long_factor: 1.2 }
+        Self {
+            target: 2000,
+            long_factor: 1.2,
+        }
     }
 }
 
@@ -29,9 +32,14 @@ pub fn interpolate(mesh: &TriMesh, options: &InterpolateOptions) -> Option<Point
     while mesh.vertices.len() <= options.target && !mesh.faces.is_empty() {
         mesh = subdivide(&mesh, |_| true);
     }
-    let perimeters: Vec<Real> = (0..mesh.faces.len()).map(|f| mesh.face_perimeter(f)).collect();
+    let perimeters: Vec<Real> = (0..mesh.faces.len())
+        .map(|f| mesh.face_perimeter(f))
+        .collect();
     let mean = perimeters.iter().sum::<Real>() / perimeters.len().max(1) as Real;
-    let long: Vec<bool> = perimeters.iter().map(|&p| p > options.long_factor * mean).collect();
+    let long: Vec<bool> = perimeters
+        .iter()
+        .map(|&p| p > options.long_factor * mean)
+        .collect();
     let mesh = subdivide(&mesh, |f| long[f]);
     PointCloud::new(mesh.vertices, None).ok()
 }
@@ -43,7 +51,9 @@ fn subdivide(mesh: &TriMesh, selected: impl Fn(usize) -> bool) -> TriMesh {
     let mut midpoint = |a: u32, b: u32, vertices: &mut Vec<Point>| -> u32 {
         let key = (a.min(b), a.max(b));
         *midpoints.entry(key).or_insert_with(|| {
-            vertices.push(Point::from((vertices[a as usize].coords + vertices[b as usize].coords) / 2.0));
+            vertices.push(Point::from(
+                (vertices[a as usize].coords + vertices[b as usize].coords) / 2.0,
+            ));
             (vertices.len() - 1) as u32
         })
     };
@@ -53,7 +63,11 @@ fn subdivide(mesh: &TriMesh, selected: impl Fn(usize) -> bool) -> TriMesh {
             faces.push([a, b, c]);
             continue;
         }
-        let (ab, bc, ca) = (midpoint(a, b, &mut vertices), midpoint(b, c, &mut vertices), midpoint(c, a, &mut vertices));
+        let (ab, bc, ca) = (
+            midpoint(a, b, &mut vertices),
+            midpoint(b, c, &mut vertices),
+            midpoint(c, a, &mut vertices),
+        );
         faces.extend([[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]);
     }
     TriMesh::new(vertices, faces)
@@ -66,10 +80,22 @@ mod tests {
     #[test]
     fn a_tetrahedron_is_subdivided_past_the_target() {
         let mesh = TriMesh::new(
-            vec![Point::new(0.0, 0.0, 0.0), Point::new(1.0, 0.0, 0.0), Point::new(0.0, 1.0, 0.0), Point::new(0.0, 0.0, 1.0)],
+            vec![
+                Point::new(0.0, 0.0, 0.0),
+                Point::new(1.0, 0.0, 0.0),
+                Point::new(0.0, 1.0, 0.0),
+                Point::new(0.0, 0.0, 1.0),
+            ],
             vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
         );
-        let cloud = interpolate(&mesh, &InterpolateOptions { target: 100, long_factor: 1.2 }).unwrap();
+        let cloud = interpolate(
+            &mesh,
+            &InterpolateOptions {
+                target: 100,
+                long_factor: 1.2,
+            },
+        )
+        .unwrap();
         // 4 → 10 → 34 → 130 vertices, plus the midpoints of the long faces.
         assert!(cloud.len() > 130);
     }

@@ -25,7 +25,11 @@ mod tests {
     use crate::geometry::Point;
 
     fn line(n: usize) -> PointCloud {
-        PointCloud::new((0..n).map(|i| Point::new(i as f64, 0.0, 0.0)).collect(), None).unwrap()
+        PointCloud::new(
+            (0..n).map(|i| Point::new(i as f64, 0.0, 0.0)).collect(),
+            None,
+        )
+        .unwrap()
     }
 
     #[test]

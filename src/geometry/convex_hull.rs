@@ -17,8 +17,12 @@ pub fn convex_hull(points: &[Point]) -> Result<TriMesh, HullError> {
         return Err(HullError::Flat);
     }
     let input: Vec<PVector> = points.iter().map(|p| PVector::new(p.x, p.y, p.z)).collect();
-    let (vertices, faces) = parry3d_f64::transformation::try_convex_hull(&input).map_err(|_| HullError::Flat)?;
-    let mesh = TriMesh::new(vertices.iter().map(|v| Point::new(v.x, v.y, v.z)).collect(), faces);
+    let (vertices, faces) =
+        parry3d_f64::transformation::try_convex_hull(&input).map_err(|_| HullError::Flat)?;
+    let mesh = TriMesh::new(
+        vertices.iter().map(|v| Point::new(v.x, v.y, v.z)).collect(),
+        faces,
+    );
     if mesh.faces.len() < 4 {
         return Err(HullError::Flat);
     }

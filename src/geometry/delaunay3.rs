@@ -74,7 +74,11 @@ impl Delaunay3 {
 }
 
 fn coord(p: &Point) -> Coord3D<Real> {
-    Coord3D { x: p.x, y: p.y, z: p.z }
+    Coord3D {
+        x: p.x,
+        y: p.y,
+        z: p.z,
+    }
 }
 
 /// The insertion order: Morton order of the points quantised on a 2^10 grid, for locality.
@@ -141,7 +145,10 @@ impl Builder {
         }
         Self {
             points,
-            tets: vec![Tet { vertices, neighbors: [NO_TET; 4] }],
+            tets: vec![Tet {
+                vertices,
+                neighbors: [NO_TET; 4],
+            }],
             alive: vec![true],
             free: Vec::new(),
             input_len: input.len(),
@@ -196,7 +203,11 @@ impl Builder {
     fn insert(&mut self, p: u32) {
         let start = self.locate(p);
         let pp = self.points[p as usize];
-        if self.tets[start as usize].vertices.iter().any(|&v| self.points[v as usize] == pp) {
+        if self.tets[start as usize]
+            .vertices
+            .iter()
+            .any(|&v| self.points[v as usize] == pp)
+        {
             self.duplicates.push(p);
             return;
         }
@@ -258,7 +269,10 @@ impl Builder {
             let outside = old.neighbors[i];
             let mut neighbors = [NO_TET; 4];
             neighbors[i] = outside;
-            let new = self.allocate(Tet { vertices, neighbors });
+            let new = self.allocate(Tet {
+                vertices,
+                neighbors,
+            });
             if outside != NO_TET {
                 // The outside tetrahedron's face towards the cavity is opposite its one vertex
                 // not on the shared face (found by vertex, since cavity slots are being reused).
@@ -330,11 +344,18 @@ impl Builder {
         if distinct < 4 {
             return Err(DelaunayError::TooFewPoints);
         }
-        let has_interior = tets.iter().any(|t| t.vertices.iter().all(|&v| (v as usize) < input_len));
+        let has_interior = tets
+            .iter()
+            .any(|t| t.vertices.iter().all(|&v| (v as usize) < input_len));
         if !has_interior {
             return Err(DelaunayError::Coplanar);
         }
-        Ok(Delaunay3 { points: self.points, tets, duplicates: self.duplicates, input_len })
+        Ok(Delaunay3 {
+            points: self.points,
+            tets,
+            duplicates: self.duplicates,
+            input_len,
+        })
     }
 }
 
@@ -345,7 +366,9 @@ mod tests {
 
     fn random_points(n: usize, seed: u64) -> Vec<Point> {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        (0..n).map(|_| Point::new(rng.random(), rng.random(), rng.random())).collect()
+        (0..n)
+            .map(|_| Point::new(rng.random(), rng.random(), rng.random()))
+            .collect()
     }
 
     /// Every tetrahedron is positively oriented, neighbours are mutual, and no input point is
@@ -354,13 +377,24 @@ mod tests {
         let c = |p: &Point| coord(p);
         for (t, tet) in d.tets.iter().enumerate() {
             let [a, b, cc, e] = d.corners(t);
-            assert!(orient3d(c(&a), c(&b), c(&cc), c(&e)) > 0.0, "tet {t} not positive");
+            assert!(
+                orient3d(c(&a), c(&b), c(&cc), c(&e)) > 0.0,
+                "tet {t} not positive"
+            );
             for (i, &n) in tet.neighbors.iter().enumerate() {
                 if n == NO_TET {
-                    assert!(tet.vertices.iter().enumerate().all(|(k, &v)| k == i || d.is_enclosing(v)));
+                    assert!(
+                        tet.vertices
+                            .iter()
+                            .enumerate()
+                            .all(|(k, &v)| k == i || d.is_enclosing(v))
+                    );
                     continue;
                 }
-                let back = d.tets[n as usize].neighbors.iter().position(|&x| x as usize == t);
+                let back = d.tets[n as usize]
+                    .neighbors
+                    .iter()
+                    .position(|&x| x as usize == t);
                 assert!(back.is_some(), "neighbour of {t} not mutual");
                 let shared = tet.vertices.iter().enumerate().filter(|&(k, _)| k != i);
                 for (_, v) in shared {
@@ -371,7 +405,10 @@ mod tests {
                 if tet.vertices.contains(&(p as u32)) || d.duplicates.contains(&(p as u32)) {
                     continue;
                 }
-                assert!(insphere(c(&a), c(&b), c(&cc), c(&e), c(point)) <= 0.0, "point {p} inside tet {t}");
+                assert!(
+                    insphere(c(&a), c(&b), c(&cc), c(&e), c(point)) <= 0.0,
+                    "point {p} inside tet {t}"
+                );
             }
         }
     }
@@ -410,11 +447,19 @@ mod tests {
 
     #[test]
     fn coplanar_and_tiny_inputs_are_errors() {
-        let flat: Vec<Point> = (0..20).map(|i| Point::new(i as Real, (i * i % 7) as Real, 0.0)).collect();
+        let flat: Vec<Point> = (0..20)
+            .map(|i| Point::new(i as Real, (i * i % 7) as Real, 0.0))
+            .collect();
         assert_eq!(Delaunay3::new(&flat).unwrap_err(), DelaunayError::Coplanar);
-        assert_eq!(Delaunay3::new(&flat[..3]).unwrap_err(), DelaunayError::TooFewPoints);
+        assert_eq!(
+            Delaunay3::new(&flat[..3]).unwrap_err(),
+            DelaunayError::TooFewPoints
+        );
         let same = vec![Point::new(1.0, 2.0, 3.0); 10];
-        assert_eq!(Delaunay3::new(&same).unwrap_err(), DelaunayError::TooFewPoints);
+        assert_eq!(
+            Delaunay3::new(&same).unwrap_err(),
+            DelaunayError::TooFewPoints
+        );
     }
 
     #[test]
@@ -449,7 +494,10 @@ mod tests {
             })
             .collect();
         theirs.sort_unstable();
-        let missing: Vec<_> = ours.iter().filter(|t| theirs.binary_search(t).is_err()).collect();
+        let missing: Vec<_> = ours
+            .iter()
+            .filter(|t| theirs.binary_search(t).is_err())
+            .collect();
         // Where the two differ, qhull's tetrahedra violate the empty-sphere rule under exact
         // arithmetic (its facet merging resolves near-ties with a tolerance), and ours do not.
         let c = |i: u32| coord(&points[i as usize]);
@@ -462,9 +510,23 @@ mod tests {
                 .filter(|p| !t.contains(p))
                 .any(|p| insphere(c(t[0]), c(t[1]), c(t[2]), c(t[3]), c(p)) > 0.0)
         };
-        let extra: Vec<_> = theirs.iter().filter(|t| ours.binary_search(t).is_err()).collect();
-        assert!(missing.iter().all(|t| !violates(t)), "a tetrahedron of ours is not Delaunay");
-        assert!(extra.iter().all(|t| violates(t)), "qhull has a Delaunay tetrahedron we lack");
-        assert!(extra.len() * 50 < theirs.len(), "{} of {} differ", extra.len(), theirs.len());
+        let extra: Vec<_> = theirs
+            .iter()
+            .filter(|t| ours.binary_search(t).is_err())
+            .collect();
+        assert!(
+            missing.iter().all(|t| !violates(t)),
+            "a tetrahedron of ours is not Delaunay"
+        );
+        assert!(
+            extra.iter().all(|t| violates(t)),
+            "qhull has a Delaunay tetrahedron we lack"
+        );
+        assert!(
+            extra.len() * 50 < theirs.len(),
+            "{} of {} differ",
+            extra.len(),
+            theirs.len()
+        );
     }
 }

@@ -34,7 +34,11 @@ impl MassProperties {
         if mesh.vertices.is_empty() {
             return None;
         }
-        let p = mesh.vertices.iter().fold(Vector::zeros(), |s, v| s + v.coords) / mesh.vertices.len() as Real;
+        let p = mesh
+            .vertices
+            .iter()
+            .fold(Vector::zeros(), |s, v| s + v.coords)
+            / mesh.vertices.len() as Real;
         let mut volume = 0.0;
         let mut first = Vector::zeros(); // ∫ x dV about p
         let mut second = Matrix3::zeros(); // ∫ x xᵀ dV about p
@@ -46,7 +50,8 @@ impl MassProperties {
             // Covariance of a tetrahedron with one vertex at the origin:
             // ∫ x xᵀ = V/20 · (Σ vᵢvᵢᵀ + (Σ vᵢ)(Σ vᵢ)ᵀ).
             let s = a + b + c;
-            second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+            second += v / 20.0
+                * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
         }
         if !(volume.is_finite() && volume > 0.0) {
             return None;
@@ -72,7 +77,10 @@ pub fn principal_axes(tensor: &Matrix3<Real>) -> ([Real; 3], [Vector; 3]) {
     order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
     let moments = order.map(|i| eigen.eigenvalues[i]);
     let canonical = |v: Vector| {
-        let largest = v.iter().copied().fold(0.0, |m: Real, c| if c.abs() > m.abs() { c } else { m });
+        let largest = v
+            .iter()
+            .copied()
+            .fold(0.0, |m: Real, c| if c.abs() > m.abs() { c } else { m });
         if largest < 0.0 { -v } else { v }
     };
     let x = canonical(eigen.eigenvectors.column(order[0]).into_owned());
@@ -87,12 +95,27 @@ mod tests {
     /// An axis-aligned box [0, a] × [0, b] × [0, c], outward winding.
     fn cuboid(a: Real, b: Real, c: Real) -> TriMesh {
         let vertices = (0..8)
-            .map(|i| Point::new(a * (i & 1) as Real, b * ((i >> 1) & 1) as Real, c * ((i >> 2) & 1) as Real))
+            .map(|i| {
+                Point::new(
+                    a * (i & 1) as Real,
+                    b * ((i >> 1) & 1) as Real,
+                    c * ((i >> 2) & 1) as Real,
+                )
+            })
             .collect();
         let faces = vec![
-            [0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], // z = 0, z = c
-            [0, 1, 4], [1, 5, 4], [2, 6, 3], [3, 6, 7], // y = 0, y = b
-            [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5], // x = 0, x = a
+            [0, 2, 1],
+            [1, 2, 3],
+            [4, 5, 6],
+            [5, 7, 6], // z = 0, z = c
+            [0, 1, 4],
+            [1, 5, 4],
+            [2, 6, 3],
+            [3, 6, 7], // y = 0, y = b
+            [0, 4, 2],
+            [2, 4, 6],
+            [1, 3, 5],
+            [3, 7, 5], // x = 0, x = a
         ];
         TriMesh::new(vertices, faces)
     }
@@ -104,7 +127,11 @@ mod tests {
         let m = a * b * c;
         assert!((mass.volume - m).abs() < 1e-15);
         assert!((mass.center_of_mass - Point::new(a / 2.0, b / 2.0, c / 2.0)).norm() < 1e-15);
-        let expected = [m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0];
+        let expected = [
+            m * (b * b + c * c) / 12.0,
+            m * (a * a + c * c) / 12.0,
+            m * (a * a + b * b) / 12.0,
+        ];
         for (got, want) in mass.principal_moments.iter().zip(expected) {
             assert!((got - want).abs() < 1e-12 * want, "{got} vs {want}");
         }

@@ -33,7 +33,10 @@ impl PointCloud {
     /// depth cameras mark missing returns with NaN). A normal that is non-finite or of zero
     /// length invalidates the normals of the whole cloud: they are then discarded, as a
     /// partial set of normals is of no use to later stages.
-    pub fn new(raw_points: Vec<Point>, raw_normals: Option<Vec<Vector>>) -> Result<Self, CloudError> {
+    pub fn new(
+        raw_points: Vec<Point>,
+        raw_normals: Option<Vec<Vector>>,
+    ) -> Result<Self, CloudError> {
         if let Some(normals) = &raw_normals {
             if normals.len() != raw_points.len() {
                 return Err(CloudError::NormalCountMismatch {
@@ -45,7 +48,10 @@ impl PointCloud {
         let finite = |p: &Point| p.iter().all(|c| c.is_finite());
         let dropped_non_finite = raw_points.iter().filter(|p| !finite(p)).count();
         let (points, normals) = match raw_normals {
-            None => (raw_points.into_iter().filter(finite).collect::<Vec<_>>(), None),
+            None => (
+                raw_points.into_iter().filter(finite).collect::<Vec<_>>(),
+                None,
+            ),
             Some(normals) => {
                 let (points, normals): (Vec<Point>, Vec<Vector>) = raw_points
                     .into_iter()
@@ -63,9 +69,15 @@ impl PointCloud {
             }
         };
         if points.is_empty() {
-            return Err(CloudError::Empty { dropped: dropped_non_finite });
+            return Err(CloudError::Empty {
+                dropped: dropped_non_finite,
+            });
         }
-        Ok(Self { points, normals, dropped_non_finite })
+        Ok(Self {
+            points,
+            normals,
+            dropped_non_finite,
+        })
     }
 
     /// The points, metres.
@@ -101,7 +113,10 @@ impl PointCloud {
         assert!(!indices.is_empty(), "select needs at least one index");
         Self {
             points: indices.iter().map(|&i| self.points[i]).collect(),
-            normals: self.normals.as_ref().map(|n| indices.iter().map(|&i| n[i]).collect()),
+            normals: self
+                .normals
+                .as_ref()
+                .map(|n| indices.iter().map(|&i| n[i]).collect()),
             dropped_non_finite: self.dropped_non_finite,
         }
     }
@@ -144,7 +159,10 @@ mod tests {
     #[test]
     fn an_all_nan_cloud_is_empty() {
         let raw = vec![Point::new(Real::NAN, 0.0, 0.0); 3];
-        assert_eq!(PointCloud::new(raw, None), Err(CloudError::Empty { dropped: 3 }));
+        assert_eq!(
+            PointCloud::new(raw, None),
+            Err(CloudError::Empty { dropped: 3 })
+        );
     }
 
     #[test]

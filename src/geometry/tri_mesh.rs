@@ -60,7 +60,9 @@ impl TriMesh {
 
     /// The outward unit normal of face `f` (zero for a degenerate face).
     pub fn face_normal(&self, f: usize) -> Vector {
-        self.face_normal_scaled(f).try_normalize(0.0).unwrap_or_else(Vector::zeros)
+        self.face_normal_scaled(f)
+            .try_normalize(0.0)
+            .unwrap_or_else(Vector::zeros)
     }
 
     /// The centroid of face `f`.
@@ -71,7 +73,9 @@ impl TriMesh {
 
     /// Total surface area, m².
     pub fn surface_area(&self) -> Real {
-        (0..self.faces.len()).map(|f| 0.5 * self.face_normal_scaled(f).norm()).sum()
+        (0..self.faces.len())
+            .map(|f| 0.5 * self.face_normal_scaled(f).norm())
+            .sum()
     }
 
     /// The perimeter of face `f`, metres.
@@ -140,7 +144,9 @@ impl TriMesh {
             link[b as usize].push((c, a));
             link[c as usize].push((a, b));
         }
-        link.iter().filter(|edges| link_components(edges) > 1).count()
+        link.iter()
+            .filter(|edges| link_components(edges) > 1)
+            .count()
     }
 }
 
@@ -213,7 +219,8 @@ mod tests {
         let mut mesh = tetrahedron();
         let offset = Vector::new(-1.0, -1.0, -1.0);
         let base = mesh.vertices.len() as u32;
-        mesh.vertices.extend(tetrahedron().vertices[1..].iter().map(|p| p + offset));
+        mesh.vertices
+            .extend(tetrahedron().vertices[1..].iter().map(|p| p + offset));
         // Share vertex 0 with the first tetrahedron: the copies of vertices 1, 2, 3 follow.
         let map = |v: u32| if v == 0 { 0 } else { base + v - 1 };
         let copy: Vec<[u32; 3]> = tetrahedron().faces.iter().map(|f| f.map(map)).collect();

@@ -3,7 +3,10 @@
 use serde::Serialize;
 
 use super::{Cancel, PlanError, Timings};
-use crate::cloud::{DecimateOptions, DenoiseOptions, InterpolateOptions, decimate, denoise, interpolate, long_face_vertices, random_reduction};
+use crate::cloud::{
+    DecimateOptions, DenoiseOptions, InterpolateOptions, decimate, denoise, interpolate,
+    long_face_vertices, random_reduction,
+};
 use crate::geometry::{MassProperties, PointCloud, Real, TriMesh, convex_hull};
 use crate::reconstruct::{ReconstructOptions, Reconstruction, confidence, reconstruct};
 
@@ -72,29 +75,52 @@ pub struct Analysis {
 
 /// Analyses one object's cloud: reduction, denoising, decimation or interpolation, the mesh,
 /// and its measures.
-pub fn analyze(cloud: &PointCloud, options: &AnalyzeOptions, cancel: &Cancel) -> Result<Analysis, PlanError> {
+pub fn analyze(
+    cloud: &PointCloud,
+    options: &AnalyzeOptions,
+    cancel: &Cancel,
+) -> Result<Analysis, PlanError> {
     let mut timings = Timings::default();
     let points_in = cloud.len() + cloud.dropped_non_finite();
-    let reduced = timings.time("reduce", || random_reduction(cloud, options.max_points, options.seed));
+    let reduced = timings.time("reduce", || {
+        random_reduction(cloud, options.max_points, options.seed)
+    });
     let (clean, _) = timings.time("denoise", || denoise(&reduced, &options.denoise));
     if clean.len() < options.min_points {
-        return Err(PlanError::TooFewPoints { found: clean.len(), needed: options.min_points });
+        return Err(PlanError::TooFewPoints {
+            found: clean.len(),
+            needed: options.min_points,
+        });
     }
     cancel.check()?;
-    let hull = timings.time("hull", || convex_hull(clean.points())).map_err(|_| PlanError::Coplanar)?;
+    let hull = timings
+        .time("hull", || convex_hull(clean.points()))
+        .map_err(|_| PlanError::Coplanar)?;
     let hull_area = hull.surface_area();
     let target = options.decimate.target as Real;
     let sparse = (clean.len() as Real) < target * (1.0 - options.decimate.tolerance);
     let samples = if sparse {
         // Paper II-B2: mesh the sparse cloud, subdivide its triangles, then decimate.
-        let rough_options = ReconstructOptions { min_confidence: 0.0, ..options.reconstruct.clone() };
+        let rough_options = ReconstructOptions {
+            min_confidence: 0.0,
+            ..options.reconstruct.clone()
+        };
         let rough = timings.time("mesh", || reconstruct(&clean, &rough_options))?;
         cancel.check()?;
-        let dense = timings.time("interpolate", || interpolate(&rough.mesh, &options.interpolate));
-        let dense = dense.ok_or(PlanError::TooFewPoints { found: clean.len(), needed: options.min_points })?;
-        timings.time("decimate", || decimate(&dense, hull_area, &options.decimate))
+        let dense = timings.time("interpolate", || {
+            interpolate(&rough.mesh, &options.interpolate)
+        });
+        let dense = dense.ok_or(PlanError::TooFewPoints {
+            found: clean.len(),
+            needed: options.min_points,
+        })?;
+        timings.time("decimate", || {
+            decimate(&dense, hull_area, &options.decimate)
+        })
     } else {
-        timings.time("decimate", || decimate(&clean, hull_area, &options.decimate))
+        timings.time("decimate", || {
+            decimate(&clean, hull_area, &options.decimate)
+        })
     };
     cancel.check()?;
 
@@ -113,21 +139,34 @@ pub fn analyze(cloud: &PointCloud, options: &AnalyzeOptions, cancel: &Cancel) ->
         built = timings.time("mesh", || reconstruct(&kept, &options.reconstruct))?;
         kept
     };
-    let Reconstruction { mesh, confidence: mut mesh_confidence, .. } = built;
+    let Reconstruction {
+        mesh,
+        confidence: mut mesh_confidence,
+        ..
+    } = built;
     if sparse {
         // The interpolated points lie on the rough mesh by construction: judge the final mesh
         // by the points that were measured.
-        mesh_confidence = timings.time("mesh", || confidence(&mesh, &[], clean.points(), options.reconstruct.confidence_tolerance));
+        mesh_confidence = timings.time("mesh", || {
+            confidence(
+                &mesh,
+                &[],
+                clean.points(),
+                options.reconstruct.confidence_tolerance,
+            )
+        });
     }
     cancel.check()?;
 
-    let (mass, hull_volume) = timings.time("measure", || {
-        let mass = MassProperties::of(&mesh);
-        let hull_volume = convex_hull(&mesh.vertices).ok().and_then(|h| MassProperties::of(&h)).map(|m| m.volume);
-        (mass, hull_volume)
-    });
-    let mass = mass.ok_or(PlanError::Mesh(crate::reconstruct::ReconstructError::NoSurface))?;
-    let hull_volume = hull_volume.unwrap_or(mass.volume).max(mass.volume);
+    let mass = timings.time("measure", || MassProperties::of(&mesh));
+    let mass = mass.ok_or(PlanError::Mesh(
+        crate::reconstruct::ReconstructError::NoSurface,
+    ))?;
+    // Paper II-D: the hull of the cloud, every cleaned point rather than the decimated ones,
+    // so that extremities the decimation thinned still count. It encloses the mesh.
+    let hull_volume = MassProperties::of(&hull)
+        .map_or(mass.volume, |h| h.volume)
+        .max(mass.volume);
     let object = ObjectReport {
         volume: mass.volume,
         center_of_mass: mass.center_of_mass.coords.into(),
@@ -140,5 +179,10 @@ pub fn analyze(cloud: &PointCloud, options: &AnalyzeOptions, cancel: &Cancel) ->
         points_in,
         points_used: samples.len(),
     };
-    Ok(Analysis { object, mesh, mass, timings })
+    Ok(Analysis {
+        object,
+        mesh,
+        mass,
+        timings,
+    })
 }

@@ -28,6 +28,10 @@ impl Cancel {
 
     /// `Err(PlanError::Cancelled)` once cancelled.
     pub fn check(&self) -> Result<(), PlanError> {
-        if self.is_cancelled() { Err(PlanError::Cancelled) } else { Ok(()) }
+        if self.is_cancelled() {
+            Err(PlanError::Cancelled)
+        } else {
+            Ok(())
+        }
     }
 }

@@ -19,7 +19,9 @@ impl PlanError {
     /// A stable, machine-readable code for the error (used in HTTP error bodies).
     pub fn code(&self) -> &'static str {
         match self {
-            Self::TooFewPoints { .. } | Self::Mesh(ReconstructError::TooFewPoints(_)) => "too_few_points",
+            Self::TooFewPoints { .. } | Self::Mesh(ReconstructError::TooFewPoints(_)) => {
+                "too_few_points"
+            }
             Self::Coplanar | Self::Mesh(ReconstructError::Coplanar) => "coplanar_points",
             Self::Mesh(ReconstructError::NoSurface) => "no_surface",
             Self::Mesh(ReconstructError::LowConfidence { .. }) => "low_mesh_confidence",

@@ -7,7 +7,7 @@ mod cancel;
 mod error;
 mod timings;
 
-pub use analyze::{AnalyzeOptions, Analysis, ObjectReport, analyze};
+pub use analyze::{Analysis, AnalyzeOptions, ObjectReport, analyze};
 pub use cancel::Cancel;
 pub use error::PlanError;
 pub use timings::Timings;

@@ -19,14 +19,22 @@ pub fn circumspheres(delaunay: &Delaunay3) -> Vec<Ball> {
             let [a, b, c, d] = delaunay.corners(t);
             let (u, v, w) = (b - a, c - a, d - a);
             let denominator = 2.0 * u.dot(&v.cross(&w));
-            let offset = (u.norm_squared() * v.cross(&w) + v.norm_squared() * w.cross(&u) + w.norm_squared() * u.cross(&v))
+            let offset = (u.norm_squared() * v.cross(&w)
+                + v.norm_squared() * w.cross(&u)
+                + w.norm_squared() * u.cross(&v))
                 / denominator;
             let radius = offset.norm();
             if radius.is_finite() {
-                Ball { center: a + offset, radius }
+                Ball {
+                    center: a + offset,
+                    radius,
+                }
             } else {
                 // Exactly flat in floating point: a ball "at infinity" on neither side.
-                Ball { center: a, radius: Real::INFINITY }
+                Ball {
+                    center: a,
+                    radius: Real::INFINITY,
+                }
             }
         })
         .collect()
@@ -50,7 +58,13 @@ pub fn intersection_cosine(face: [Point; 3], a: &Ball, b: &Ball) -> Real {
     let o = p + (u.norm_squared() * v.cross(&n) + v.norm_squared() * n.cross(&u)) / (2.0 * n2);
     let rho2 = (p - o).norm_squared();
     let unit = n / n2.sqrt();
-    let height = |ball: &Ball| if ball.radius.is_finite() { (ball.center - o).dot(&unit) } else { Real::INFINITY };
+    let height = |ball: &Ball| {
+        if ball.radius.is_finite() {
+            (ball.center - o).dot(&unit)
+        } else {
+            Real::INFINITY
+        }
+    };
     let (h1, h2) = (height(a), height(b));
     match (h1.is_finite(), h2.is_finite()) {
         (true, true) => (rho2 + h1 * h2) / ((rho2 + h1 * h1).sqrt() * (rho2 + h2 * h2).sqrt()),

@@ -8,7 +8,12 @@ use crate::geometry::{Point, Real, TriMesh};
 
 /// The fraction of `points` that are vertices of `mesh` (listed in `vertex_source`) or lie
 /// within `tolerance` × the bounding-box diagonal of the points from its surface.
-pub fn confidence(mesh: &TriMesh, vertex_source: &[u32], points: &[Point], tolerance: Real) -> Real {
+pub fn confidence(
+    mesh: &TriMesh,
+    vertex_source: &[u32],
+    points: &[Point],
+    tolerance: Real,
+) -> Real {
     if points.is_empty() {
         return 0.0;
     }
@@ -23,7 +28,11 @@ pub fn confidence(mesh: &TriMesh, vertex_source: &[u32], points: &[Point], toler
     if !missing.is_empty() && !mesh.faces.is_empty() {
         let (lo, hi) = crate::geometry::bounding_box(points);
         let limit = tolerance * (hi - lo).norm();
-        let vertices = mesh.vertices.iter().map(|p| PVector::new(p.x, p.y, p.z)).collect();
+        let vertices = mesh
+            .vertices
+            .iter()
+            .map(|p| PVector::new(p.x, p.y, p.z))
+            .collect();
         if let Ok(parry) = ParryMesh::new(vertices, mesh.faces.clone()) {
             represented += missing
                 .iter()

@@ -53,7 +53,9 @@ impl PartialOrd for Entry {
 }
 impl Ord for Entry {
     fn cmp(&self, other: &Self) -> Ordering {
-        self.priority.total_cmp(&other.priority).then(other.tet.cmp(&self.tet))
+        self.priority
+            .total_cmp(&other.priority)
+            .then(other.tet.cmp(&self.tet))
     }
 }
 
@@ -80,12 +82,17 @@ pub fn label(
                 continue;
             }
             let corners = delaunay.corners(t);
-            let centroid = Point::from(corners.iter().fold(Vector::zeros(), |s, p| s + p.coords) / 4.0);
+            let centroid =
+                Point::from(corners.iter().fold(Vector::zeros(), |s, p| s + p.coords) / 4.0);
             let vote: Real = tet
                 .vertices
                 .iter()
                 .zip(&corners)
-                .map(|(&v, p)| (centroid - p).try_normalize(0.0).map_or(0.0, |d| normals[v as usize].dot(&d)))
+                .map(|(&v, p)| {
+                    (centroid - p)
+                        .try_normalize(0.0)
+                        .map_or(0.0, |d| normals[v as usize].dot(&d))
+                })
                 .sum::<Real>()
                 / 4.0;
             if vote < 0.0 {
@@ -93,7 +100,10 @@ pub fn label(
             } else {
                 outside[t] = vote;
             }
-            heap.push(Entry { priority: vote.abs(), tet: t as u32 });
+            heap.push(Entry {
+                priority: vote.abs(),
+                tet: t as u32,
+            });
         }
     }
 
@@ -111,11 +121,19 @@ pub fn label(
         if tet.vertices.iter().any(|&v| v as usize >= n_samples) {
             fixed[t] = true;
             outside[t] = Real::INFINITY;
-            heap.push(Entry { priority: Real::INFINITY, tet: t as u32 });
+            heap.push(Entry {
+                priority: Real::INFINITY,
+                tet: t as u32,
+            });
         }
     }
 
-    let evidence = |t: usize, s: Side, strength: Real, inside: &mut [Real], outside: &mut [Real]| -> Option<Real> {
+    let evidence = |t: usize,
+                    s: Side,
+                    strength: Real,
+                    inside: &mut [Real],
+                    outside: &mut [Real]|
+     -> Option<Real> {
         let slot = match s {
             Side::Inside => &mut inside[t],
             Side::Outside => &mut outside[t],
@@ -133,7 +151,11 @@ pub fn label(
         if side[t].is_some() {
             continue;
         }
-        let s = if inside[t] > outside[t] { Side::Inside } else { Side::Outside };
+        let s = if inside[t] > outside[t] {
+            Side::Inside
+        } else {
+            Side::Outside
+        };
         side[t] = Some(s);
         let other = match s {
             Side::Inside => Side::Outside,
@@ -146,21 +168,31 @@ pub fn label(
             }
             let cos = intersection_cosine(face(delaunay, t, i), &balls[t], &balls[nb as usize]);
             let (towards, strength) = if cos >= 0.0 { (s, cos) } else { (other, -cos) };
-            if let Some(priority) = evidence(nb as usize, towards, strength, &mut inside, &mut outside) {
+            if let Some(priority) =
+                evidence(nb as usize, towards, strength, &mut inside, &mut outside)
+            {
                 heap.push(Entry { priority, tet: nb });
             }
         }
         let start = pole_of.partition_point(|&(p, _)| p < tet);
         for &(_, partner) in pole_of[start..].iter().take_while(|&&(p, _)| p == tet) {
             if side[partner as usize].is_none() {
-                if let Some(priority) = evidence(partner as usize, other, 1.0, &mut inside, &mut outside) {
-                    heap.push(Entry { priority, tet: partner });
+                if let Some(priority) =
+                    evidence(partner as usize, other, 1.0, &mut inside, &mut outside)
+                {
+                    heap.push(Entry {
+                        priority,
+                        tet: partner,
+                    });
                 }
             }
         }
     }
     side.iter()
         .zip(&fixed)
-        .map(|(s, &fixed)| Label { side: s.unwrap_or(Side::Outside), fixed })
+        .map(|(s, &fixed)| Label {
+            side: s.unwrap_or(Side::Outside),
+            fixed,
+        })
         .collect()
 }

@@ -27,7 +27,12 @@ const MAX_ROUNDS: usize = 64;
 
 /// Relabels `labels` in place until the inside is one face-connected solid with a manifold
 /// boundary. `is_sample` tells the cloud's points from the shield's.
-pub fn make_manifold(delaunay: &Delaunay3, labels: &mut [Label], _balls: &[Ball], is_sample: impl Fn(u32) -> bool) {
+pub fn make_manifold(
+    delaunay: &Delaunay3,
+    labels: &mut [Label],
+    _balls: &[Ball],
+    is_sample: impl Fn(u32) -> bool,
+) {
     let n_points = delaunay.points.len();
     // Vertex → incident tetrahedra, as compressed rows.
     let mut start = vec![0u32; n_points + 1];
@@ -72,23 +77,51 @@ pub fn make_manifold(delaunay: &Delaunay3, labels: &mut [Label], _balls: &[Ball]
                 continue;
             }
             // Cost of each repair: the tetrahedra it flips (all groups but the largest).
-            let flips = |g: &[Vec<u32>]| -> usize { g.iter().map(Vec::len).sum::<usize>() - g.iter().map(Vec::len).max().unwrap_or(0) };
+            let flips = |g: &[Vec<u32>]| -> usize {
+                g.iter().map(Vec::len).sum::<usize>() - g.iter().map(Vec::len).max().unwrap_or(0)
+            };
             let fixed_outside = |g: &Vec<u32>| g.iter().any(|&t| labels[t as usize].fixed);
             // Filling may not touch the fixed outside: keep a fixed group, fill the others.
-            let keep_out = outside
+            let keep_out = outside.iter().position(fixed_outside).unwrap_or_else(|| {
+                (0..outside.len())
+                    .max_by_key(|&i| outside[i].len())
+                    .unwrap_or(0)
+            });
+            let fillable = outside
                 .iter()
-                .position(fixed_outside)
-                .unwrap_or_else(|| (0..outside.len()).max_by_key(|&i| outside[i].len()).unwrap_or(0));
-            let fillable = outside.iter().enumerate().filter(|&(i, g)| i != keep_out && !fixed_outside(g)).count()
+                .enumerate()
+                .filter(|&(i, g)| i != keep_out && !fixed_outside(g))
+                .count()
                 == outside.len().saturating_sub(1);
-            let fill_cost = outside.iter().enumerate().filter(|&(i, _)| i != keep_out).map(|(_, g)| g.len()).sum::<usize>();
-            let carve = carve_only || !(fillable && fills < fill_budget && outside.len() > 1 && (inside.len() <= 1 || fill_cost <= flips(&inside)));
+            let fill_cost = outside
+                .iter()
+                .enumerate()
+                .filter(|&(i, _)| i != keep_out)
+                .map(|(_, g)| g.len())
+                .sum::<usize>();
+            let carve = carve_only
+                || !(fillable
+                    && fills < fill_budget
+                    && outside.len() > 1
+                    && (inside.len() <= 1 || fill_cost <= flips(&inside)));
             let flipped: Vec<u32> = if carve {
-                let keep = (0..inside.len()).max_by_key(|&i| inside[i].len()).unwrap_or(0);
-                inside.iter().enumerate().filter(|&(i, _)| i != keep).flat_map(|(_, g)| g.iter().copied()).collect()
+                let keep = (0..inside.len())
+                    .max_by_key(|&i| inside[i].len())
+                    .unwrap_or(0);
+                inside
+                    .iter()
+                    .enumerate()
+                    .filter(|&(i, _)| i != keep)
+                    .flat_map(|(_, g)| g.iter().copied())
+                    .collect()
             } else {
                 fills += 1;
-                outside.iter().enumerate().filter(|&(i, _)| i != keep_out).flat_map(|(_, g)| g.iter().copied()).collect()
+                outside
+                    .iter()
+                    .enumerate()
+                    .filter(|&(i, _)| i != keep_out)
+                    .flat_map(|(_, g)| g.iter().copied())
+                    .collect()
             };
             let side = if carve { Side::Outside } else { Side::Inside };
             for &t in &flipped {
@@ -109,7 +142,14 @@ pub fn make_manifold(delaunay: &Delaunay3, labels: &mut [Label], _balls: &[Ball]
 }
 
 /// The face-connected groups of the tetrahedra in `tets` (one vertex's star) on `side`.
-fn groups(delaunay: &Delaunay3, labels: &[Label], tets: &[u32], side: Side, mark: &mut [u32], stamp: u32) -> Vec<Vec<u32>> {
+fn groups(
+    delaunay: &Delaunay3,
+    labels: &[Label],
+    tets: &[u32],
+    side: Side,
+    mark: &mut [u32],
+    stamp: u32,
+) -> Vec<Vec<u32>> {
     let mut result = Vec::new();
     for &t in tets {
         if labels[t as usize].side != side || mark[t as usize] == stamp {
@@ -123,7 +163,11 @@ fn groups(delaunay: &Delaunay3, labels: &[Label], tets: &[u32], side: Side, mark
             next += 1;
             for n in delaunay.tets[u as usize].neighbors {
                 // A face-neighbour that also contains the vertex is in the same star.
-                if n != NO_TET && mark[n as usize] != stamp && labels[n as usize].side == side && tets.contains(&n) {
+                if n != NO_TET
+                    && mark[n as usize] != stamp
+                    && labels[n as usize].side == side
+                    && tets.contains(&n)
+                {
                     mark[n as usize] = stamp;
                     group.push(n);
                 }
@@ -148,7 +192,9 @@ fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label], fill_bubbles: 
             })
             .sum()
     };
-    if let Some(largest) = (0..components.len()).max_by(|&i, &j| volume(&components[i]).total_cmp(&volume(&components[j]))) {
+    if let Some(largest) = (0..components.len())
+        .max_by(|&i, &j| volume(&components[i]).total_cmp(&volume(&components[j])))
+    {
         for (i, group) in components.iter().enumerate() {
             if i != largest {
                 for &t in group {
@@ -162,7 +208,9 @@ fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label], fill_bubbles: 
     }
     // Outside tetrahedra reached from the fixed ones through outside faces.
     let mut reached = vec![false; n];
-    let mut queue: Vec<u32> = (0..n as u32).filter(|&t| labels[t as usize].fixed).collect();
+    let mut queue: Vec<u32> = (0..n as u32)
+        .filter(|&t| labels[t as usize].fixed)
+        .collect();
     for &t in &queue {
         reached[t as usize] = true;
     }

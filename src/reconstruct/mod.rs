@@ -42,7 +42,11 @@ pub struct ReconstructOptions {
 
 impl Default for ReconstructOptions {
     fn default() -> Self {
-        Self { min_confidence: 0.90, confidence_tolerance: 0.01, shield_points: 256 }
+        Self {
+            min_confidence: 0.90,
+            confidence_tolerance: 0.01,
+            shield_points: 256,
+        }
     }
 }
 
@@ -69,12 +73,17 @@ pub enum ReconstructError {
     Coplanar,
     #[error("no closed surface could be found in the points")]
     NoSurface,
-    #[error("mesh confidence {confidence:.3} is below the minimum {minimum:.2}: the points do not describe a closed surface well enough")]
+    #[error(
+        "mesh confidence {confidence:.3} is below the minimum {minimum:.2}: the points do not describe a closed surface well enough"
+    )]
     LowConfidence { confidence: f64, minimum: f64 },
 }
 
 /// Builds a closed mesh through the points of `cloud` (paper II-C).
-pub fn reconstruct(cloud: &PointCloud, options: &ReconstructOptions) -> Result<Reconstruction, ReconstructError> {
+pub fn reconstruct(
+    cloud: &PointCloud,
+    options: &ReconstructOptions,
+) -> Result<Reconstruction, ReconstructError> {
     let samples = cloud.points();
     let started = Instant::now();
     let shield = shield::shield(samples, options.shield_points);
@@ -100,7 +109,16 @@ pub fn reconstruct(cloud: &PointCloud, options: &ReconstructOptions) -> Result<R
     let confidence = confidence(&mesh, &vertex_source, samples, options.confidence_tolerance);
     let labelling_ms = started.elapsed().as_secs_f64() * 1e3;
     if confidence < options.min_confidence {
-        return Err(ReconstructError::LowConfidence { confidence, minimum: options.min_confidence });
+        return Err(ReconstructError::LowConfidence {
+            confidence,
+            minimum: options.min_confidence,
+        });
     }
-    Ok(Reconstruction { mesh, vertex_source, confidence, delaunay_ms, labelling_ms })
+    Ok(Reconstruction {
+        mesh,
+        vertex_source,
+        confidence,
+        delaunay_ms,
+        labelling_ms,
+    })
 }

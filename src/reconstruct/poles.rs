@@ -33,7 +33,9 @@ pub fn poles(delaunay: &Delaunay3, balls: &[Ball], n_samples: usize) -> Vec<Opti
     for (t, tet) in delaunay.tets.iter().enumerate() {
         for &v in &tet.vertices {
             let v = v as usize;
-            let Some((p, _)) = first.get(v).copied().flatten() else { continue };
+            let Some((p, _)) = first.get(v).copied().flatten() else {
+                continue;
+            };
             if !balls[t].radius.is_finite() {
                 continue;
             }
@@ -52,6 +54,11 @@ pub fn poles(delaunay: &Delaunay3, balls: &[Ball], n_samples: usize) -> Vec<Opti
     first
         .iter()
         .zip(&second)
-        .map(|(f, s)| f.map(|(first, _)| Poles { first, second: s.map(|(t, _)| t) }))
+        .map(|(f, s)| {
+            f.map(|(first, _)| Poles {
+                first,
+                second: s.map(|(t, _)| t),
+            })
+        })
         .collect()
 }
