@@ -30,6 +30,9 @@ fn table(kind: &str) {
                 let com = common::point(&object["center_of_mass"]);
                 let com_err = (graspd::geometry::Point::from(o.center_of_mass) - com).norm() / diag;
                 errors.push((o.volume / truth - 1.0).abs());
+                if !a.mesh.topology().is_closed_manifold() {
+                    eprintln!("{id}: {:?}", a.mesh.topology());
+                }
                 rows.push(format!(
                     "{id:18} closed {:5} conf {:.3} vol {:+.3} com {:.4} hull {:+.3} conv {:+.3} used {} ms {ms:.0}",
                     a.mesh.topology().is_closed_manifold(),
@@ -54,7 +57,12 @@ fn table(kind: &str) {
 
 #[test]
 fn dev_table() {
-    for kind in ["full", "noisy", "sparse", "view"] {
+    for kind in ["full", "sparse", "view"] {
         table(kind);
     }
+}
+
+#[test]
+fn noisy_table() {
+    table("noisy");
 }

@@ -7,8 +7,10 @@ mod denoise;
 mod interpolate;
 mod neighbours;
 mod random_reduction;
+mod smooth;
 
 pub use decimate::{DecimateOptions, decimate};
 pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
 pub use interpolate::{InterpolateOptions, interpolate};
 pub use random_reduction::random_reduction;
+pub use smooth::{SmoothOptions, smooth};

@@ -4,8 +4,8 @@ use serde::Serialize;
 
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
-    DecimateOptions, DenoiseOptions, InterpolateOptions, decimate, denoise, interpolate,
-    long_face_vertices, random_reduction,
+    DecimateOptions, DenoiseOptions, InterpolateOptions, SmoothOptions, decimate, denoise,
+    interpolate, long_face_vertices, random_reduction, smooth,
 };
 use crate::geometry::{MassProperties, PointCloud, Real, TriMesh, convex_hull};
 use crate::reconstruct::{ReconstructOptions, Reconstruction, confidence, reconstruct};
@@ -20,6 +20,7 @@ pub struct AnalyzeOptions {
     /// Clouds with fewer points, after cleaning, are rejected (default 20).
     pub min_points: usize,
     pub denoise: DenoiseOptions,
+    pub smooth: SmoothOptions,
     pub decimate: DecimateOptions,
     pub interpolate: InterpolateOptions,
     pub reconstruct: ReconstructOptions,
@@ -32,6 +33,7 @@ impl Default for AnalyzeOptions {
             max_points: 10_000,
             min_points: 20,
             denoise: DenoiseOptions::default(),
+            smooth: SmoothOptions::default(),
             decimate: DecimateOptions::default(),
             interpolate: InterpolateOptions::default(),
             reconstruct: ReconstructOptions::default(),
@@ -86,6 +88,7 @@ pub fn analyze(
         random_reduction(cloud, options.max_points, options.seed)
     });
     let (clean, _) = timings.time("denoise", || denoise(&reduced, &options.denoise));
+    let (clean, noisy) = timings.time("denoise", || smooth(&clean, &options.smooth));
     if clean.len() < options.min_points {
         return Err(PlanError::TooFewPoints {
             found: clean.len(),
@@ -163,7 +166,14 @@ pub fn analyze(
         crate::reconstruct::ReconstructError::NoSurface,
     ))?;
     // Paper II-D: the hull of the cloud, every cleaned point rather than the decimated ones,
-    // so that extremities the decimation thinned still count. It encloses the mesh.
+    // so that extremities the decimation thinned still count; but in a noisy cloud the
+    // extreme points are the noise, and the mesh's own hull is the better measure.
+    let hull = match noisy {
+        true => timings
+            .time("measure", || convex_hull(&mesh.vertices))
+            .unwrap_or(hull),
+        false => hull,
+    };
     let hull_volume = MassProperties::of(&hull)
         .map_or(mass.volume, |h| h.volume)
         .max(mass.volume);

@@ -105,9 +105,14 @@ pub fn make_manifold(
                     && outside.len() > 1
                     && (inside.len() <= 1 || fill_cost <= flips(&inside)));
             let flipped: Vec<u32> = if carve {
-                let keep = (0..inside.len())
-                    .max_by_key(|&i| inside[i].len())
-                    .unwrap_or(0);
+                // With one inside group (the outside is what is split), carving all of it takes
+                // the vertex off the surface.
+                let keep = match inside.len() {
+                    1 => usize::MAX,
+                    _ => (0..inside.len())
+                        .max_by_key(|&i| inside[i].len())
+                        .unwrap_or(0),
+                };
                 inside
                     .iter()
                     .enumerate()
