@@ -4,17 +4,21 @@
 //! Learning from Experience" (see `SPEC.md`):
 //! - [`geometry`]: the base every stage uses (clouds, meshes, hulls, mass properties, Delaunay);
 //! - [`io`]: reading clouds (JSON, PLY, PCD, XYZ) and reading and writing meshes;
-//! - [`reconstruct`]: the closed mesh through the points (paper II-C).
+//! - [`cloud`]: preprocessing: reduction, denoising, decimation, interpolation (paper II-A, II-B);
+//! - [`reconstruct`]: the closed mesh through the points (paper II-C);
+//! - [`planner`]: runs the stages in order for each case of the paper's Table I.
 //!
 //! The service on top: [`service`] (use cases on a bounded worker pool), [`api`] (axum routes),
 //! [`app`] (building and running the server), [`telemetry`] (logs and metrics), [`cli`].
 
+pub mod cli;
+pub mod cloud;
 pub mod geometry;
 pub mod io;
+pub mod planner;
 pub mod reconstruct;
 
 pub mod api;
 pub mod app;
-pub mod cli;
 pub mod service;
 pub mod telemetry;

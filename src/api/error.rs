@@ -11,8 +11,8 @@ use serde::Serialize;
 
 use crate::geometry::CloudError;
 use crate::io::ReadError;
-use crate::reconstruct::ReconstructError;
-use crate::service::{AnalysisError, PoolError, ServiceError};
+use crate::planner::PlanError;
+use crate::service::{PoolError, ServiceError};
 
 /// Why a request got no regular answer.
 #[derive(Debug, thiserror::Error)]
@@ -83,13 +83,10 @@ impl ApiError {
                     ReadError::UnknownFormat(_) => (S::UNSUPPORTED_MEDIA_TYPE, "unsupported_media_type"),
                     _ => (S::BAD_REQUEST, "malformed_cloud"),
                 },
-                ServiceError::Analysis(error) => match error {
-                    AnalysisError::Reconstruct(ReconstructError::TooFewPoints(_)) => (S::UNPROCESSABLE_ENTITY, "too_few_points"),
-                    AnalysisError::Reconstruct(ReconstructError::Coplanar) => (S::UNPROCESSABLE_ENTITY, "coplanar_points"),
-                    AnalysisError::Reconstruct(ReconstructError::NoSurface) => (S::UNPROCESSABLE_ENTITY, "no_surface"),
-                    AnalysisError::Reconstruct(ReconstructError::LowConfidence { .. }) => (S::UNPROCESSABLE_ENTITY, "low_mesh_confidence"),
-                    AnalysisError::NoVolume => (S::UNPROCESSABLE_ENTITY, "no_volume"),
-                    AnalysisError::Cancelled => (S::SERVICE_UNAVAILABLE, "cancelled"),
+                ServiceError::Plan(error) => match error {
+                    PlanError::Cancelled => (S::SERVICE_UNAVAILABLE, error.code()),
+                    // Every other planner error is about the cloud.
+                    _ => (S::UNPROCESSABLE_ENTITY, error.code()),
                 },
                 ServiceError::Pool(error) => match error {
                     PoolError::Busy { .. } => (S::SERVICE_UNAVAILABLE, "overloaded"),

@@ -2,8 +2,10 @@
 //! Handlers only unpack the request, call a use case of [`crate::service`] and pack the answer.
 
 mod admitted;
+mod analyze_response;
 mod cloud_body;
 mod error;
+mod mesh_json;
 mod query_params;
 mod request_metrics;
 mod routes;
@@ -15,8 +17,10 @@ use axum::middleware;
 use tower_http::trace::TraceLayer;
 
 pub use admitted::Admitted;
+pub use analyze_response::AnalyzeResponse;
 pub use cloud_body::{CloudBody, CloudType};
 pub use error::ApiError;
+pub use mesh_json::MeshJson;
 pub use query_params::{AnalyzeQuery, GraspQuery, MAX_SAMPLES};
 pub use routes::Endpoint;
 pub use routes::openapi::OPENAPI_YAML;

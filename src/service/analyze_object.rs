@@ -2,14 +2,14 @@
 //! stored.
 
 use crate::io::{CloudFormat, read_cloud};
+use crate::planner::{Analysis, AnalyzeOptions, Cancel, analyze};
 
-use super::interim_analysis::{AnalyzeOptions, analyze};
-use super::{Admission, Analysis, Service, ServiceError};
+use super::{Admission, Service, ServiceError};
 
 /// What `POST /v1/analyze` asks for, validated.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct AnalyzeRequest {
-    /// Seed of the random reduction of clouds over 10,000 points. Default 0.
+    /// Seed of the random choices (reduction of clouds over 10,000 points…). Default 0.
     pub seed: u64,
     /// `include=mesh`: return the mesh.
     pub include_mesh: bool,
@@ -27,21 +27,17 @@ impl Service {
         admission: Admission,
         body: bytes::Bytes,
         format: CloudFormat,
-        request: AnalyzeRequest,
+        request: &AnalyzeRequest,
     ) -> Result<Analysis, ServiceError> {
-        let options = AnalyzeOptions {
-            seed: request.seed,
-            include_mesh: request.include_mesh,
-            include_parts: request.include_parts,
-        };
-        let job = move |cancel: &super::CancelFlag| -> Result<Analysis, ServiceError> {
+        let options = AnalyzeOptions { seed: request.seed, ..AnalyzeOptions::default() };
+        let job = move |cancel: &Cancel| -> Result<Analysis, ServiceError> {
             let cloud = tracing::info_span!("read_cloud", format = %format, bytes = body.len())
                 .in_scope(|| read_cloud(&body, format))?;
             drop(body);
             Ok(analyze(&cloud, &options, cancel)?)
         };
         let analysis = admission.run(job).await??;
-        for (stage, ms) in &analysis.timings_ms {
+        for (stage, ms) in analysis.timings.stages() {
             self.metrics.record_stage(stage, *ms);
         }
         Ok(analysis)

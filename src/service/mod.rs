@@ -3,8 +3,6 @@
 //! [`WorkerPool`].
 
 mod analyze_object;
-mod cancel_flag;
-mod interim_analysis;
 mod plan_grasp;
 mod readiness;
 mod service_error;
@@ -17,8 +15,6 @@ use sqlx::SqlitePool;
 use crate::telemetry::Metrics;
 
 pub use analyze_object::AnalyzeRequest;
-pub use cancel_flag::CancelFlag;
-pub use interim_analysis::{Analysis, AnalysisError, MeshJson};
 pub use plan_grasp::{GraspRequest, Hand};
 pub use readiness::Readiness;
 pub use service_error::ServiceError;
@@ -51,9 +47,7 @@ impl Service {
     pub fn metrics(&self) -> &Arc<Metrics> {
         &self.metrics
     }
-}
 
-impl Service {
     /// Closes the database (at shutdown, after the last request).
     pub async fn close(&self) {
         self.database.close().await;

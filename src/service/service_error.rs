@@ -1,8 +1,9 @@
 //! Why a use case did not produce its answer. The API's error type maps each to a status.
 
 use crate::io::ReadError;
+use crate::planner::PlanError;
 
-use super::{AnalysisError, PoolError};
+use super::PoolError;
 
 /// Why a use case failed.
 #[derive(Debug, thiserror::Error)]
@@ -10,9 +11,10 @@ pub enum ServiceError {
     /// The body is not a cloud in the format its content type names.
     #[error("{0}")]
     Read(#[from] ReadError),
-    /// The cloud does not give an object (too few points, coplanar, low mesh confidence…).
+    /// The cloud does not give an object (too few points, coplanar, low mesh confidence…),
+    /// or the planning was cancelled.
     #[error("{0}")]
-    Analysis(#[from] AnalysisError),
+    Plan(#[from] PlanError),
     /// The pool refused, ran out of time, or the job failed.
     #[error("{0}")]
     Pool(#[from] PoolError),

@@ -7,7 +7,7 @@
 //! pool's accounting never counts a thread as free while it still computes.
 //!
 //! A request's deadline covers its wait for a worker and its work. When it passes, or when
-//! the request's future is dropped (the client went away), the job's [`CancelFlag`] is set;
+//! the request's future is dropped (the client went away), the job's [`Cancel`] flag is set;
 //! the planner polls it between stages and inside the triplet loop and returns early.
 
 use std::sync::Arc;
@@ -16,7 +16,7 @@ use std::time::Duration;
 use tokio::sync::{OwnedSemaphorePermit, Semaphore, TryAcquireError};
 use tracing::Instrument;
 
-use super::cancel_flag::{CancelFlag, CancelOnDrop};
+use crate::planner::Cancel;
 use crate::telemetry::{Metrics, Rejection};
 
 /// The `Retry-After` a busy server suggests: one typical plan's time.
@@ -114,16 +114,16 @@ impl WorkerPool {
 impl Admission {
     /// Runs `job` on a worker and returns its result, within the pool's deadline.
     ///
-    /// The job receives the request's [`CancelFlag`]; it is set when the deadline passes or
+    /// The job receives the request's [`Cancel`]; it is set when the deadline passes or
     /// when this future is dropped, and the job should then return soon (its result is
     /// discarded). The current tracing span is carried over to the worker thread.
     pub async fn run<T, F>(self, job: F) -> Result<T, PoolError>
     where
-        F: FnOnce(&CancelFlag) -> T + Send + 'static,
+        F: FnOnce(&Cancel) -> T + Send + 'static,
         T: Send + 'static,
     {
         let Admission { permit: admission, pool } = self;
-        let cancel = CancelFlag::new();
+        let cancel = Cancel::new();
         let deadline = pool.config.deadline;
         let metrics = Arc::clone(&pool.metrics);
         let span = tracing::Span::current();
@@ -163,6 +163,16 @@ impl Admission {
     }
 }
 
+/// Sets its flag when dropped: owned by the request's future, so a client that disconnects
+/// (hyper drops the handler future) stops its work too.
+struct CancelOnDrop(Cancel);
+
+impl Drop for CancelOnDrop {
+    fn drop(&mut self) {
+        self.0.cancel();
+    }
+}
+
 /// Lives as long as a request waits for its job. Dropped before the answer (the client went
 /// away and hyper dropped the handler's future) it counts the request as abandoned; dropped
 /// at any time it sets the job's cancel flag, harmless once the job is done.
@@ -193,7 +203,7 @@ mod tests {
     }
 
     /// Real work that stops when told: counts until cancelled or `limit` passes.
-    fn spin_until_cancelled(cancel: &CancelFlag, limit: Duration) -> bool {
+    fn spin_until_cancelled(cancel: &Cancel, limit: Duration) -> bool {
         let started = Instant::now();
         let mut x = 0u64;
         while !cancel.is_cancelled() && started.elapsed() < limit {

@@ -3,8 +3,7 @@
 use axum::Json;
 use axum::extract::State;
 
-use crate::api::{AnalyzeQuery, ApiError, AppState, Admitted, CloudBody, CloudType};
-use crate::service::Analysis;
+use crate::api::{Admitted, AnalyzeQuery, AnalyzeResponse, ApiError, AppState, CloudBody, CloudType};
 
 pub async fn analyze(
     State(state): State<AppState>,
@@ -12,6 +11,7 @@ pub async fn analyze(
     CloudType(format): CloudType,
     Admitted(admission): Admitted,
     CloudBody(body): CloudBody,
-) -> Result<Json<Analysis>, ApiError> {
-    Ok(Json(state.service.analyze_object(admission, body, format, request).await?))
+) -> Result<Json<AnalyzeResponse>, ApiError> {
+    let analysis = state.service.analyze_object(admission, body, format, &request).await?;
+    Ok(Json(AnalyzeResponse::new(analysis, &request)))
 }
