@@ -202,7 +202,7 @@ components:
     include:
       name: include
       in: query
-      description: Comma list of extras to return: `mesh` (the reconstructed mesh), `parts` (the part of every face), `descriptor` (the 49 Zernike norms).
+      description: Comma list of extras to return — `mesh` (the reconstructed mesh), `parts` (the part of every face), `descriptor` (the 49 Zernike norms).
       schema:
         type: string
         pattern: '^((mesh|parts|descriptor)(,(mesh|parts|descriptor))*)?$'

@@ -25,7 +25,9 @@ impl AnalyzeResponse {
     pub fn new(analysis: Analysis, request: &AnalyzeRequest) -> Self {
         Self {
             mesh: request.include_mesh.then(|| MeshJson::from(&analysis.mesh)),
-            part_of_face: request.include_parts.then(|| vec![0; analysis.mesh.faces.len()]),
+            part_of_face: request
+                .include_parts
+                .then(|| vec![0; analysis.mesh.faces.len()]),
             object: analysis.object,
             timings_ms: analysis.timings,
         }

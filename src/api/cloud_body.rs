@@ -24,7 +24,10 @@ impl<S: Send + Sync> FromRequestParts<S> for CloudType {
     type Rejection = ApiError;
 
     async fn from_request_parts(parts: &mut Parts, _: &S) -> Result<Self, ApiError> {
-        let content_type = parts.headers.get(CONTENT_TYPE).map(|v| String::from_utf8_lossy(v.as_bytes()).into_owned());
+        let content_type = parts
+            .headers
+            .get(CONTENT_TYPE)
+            .map(|v| String::from_utf8_lossy(v.as_bytes()).into_owned());
         content_type
             .as_deref()
             .and_then(CloudFormat::from_content_type)
@@ -50,7 +53,8 @@ impl FromRequest<AppState> for CloudBody {
         if declared.is_some_and(|length| length > limit as u64) {
             return Err(ApiError::BodyTooLarge { limit });
         }
-        let bytes = read_limited(request.into_body(), limit, declared.unwrap_or(0) as usize).await?;
+        let bytes =
+            read_limited(request.into_body(), limit, declared.unwrap_or(0) as usize).await?;
         Ok(CloudBody(bytes))
     }
 }

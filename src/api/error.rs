@@ -62,14 +62,19 @@ struct ErrorDetail<'a> {
 impl ApiError {
     /// A bad query parameter.
     pub fn parameter(name: impl Into<String>, message: impl Into<String>) -> Self {
-        Self::InvalidParameter { name: name.into(), message: message.into() }
+        Self::InvalidParameter {
+            name: name.into(),
+            message: message.into(),
+        }
     }
 
     /// The status and stable code of this error.
     pub fn status_and_code(&self) -> (StatusCode, &'static str) {
         use StatusCode as S;
         match self {
-            Self::UnsupportedMediaType { .. } => (S::UNSUPPORTED_MEDIA_TYPE, "unsupported_media_type"),
+            Self::UnsupportedMediaType { .. } => {
+                (S::UNSUPPORTED_MEDIA_TYPE, "unsupported_media_type")
+            }
             Self::InvalidParameter { .. } => (S::UNPROCESSABLE_ENTITY, "invalid_parameter"),
             Self::BodyTooLarge { .. } => (S::PAYLOAD_TOO_LARGE, "body_too_large"),
             Self::BodyRead(_) => (S::BAD_REQUEST, "body_read_failed"),
@@ -78,9 +83,15 @@ impl ApiError {
             Self::MethodNotAllowed { .. } => (S::METHOD_NOT_ALLOWED, "method_not_allowed"),
             Self::Service(error) => match error {
                 ServiceError::Read(error) => match error.innermost() {
-                    ReadError::Cloud(CloudError::Empty { .. }) => (S::UNPROCESSABLE_ENTITY, "empty_cloud"),
-                    ReadError::Cloud(CloudError::NormalCountMismatch { .. }) => (S::UNPROCESSABLE_ENTITY, "invalid_cloud"),
-                    ReadError::UnknownFormat(_) => (S::UNSUPPORTED_MEDIA_TYPE, "unsupported_media_type"),
+                    ReadError::Cloud(CloudError::Empty { .. }) => {
+                        (S::UNPROCESSABLE_ENTITY, "empty_cloud")
+                    }
+                    ReadError::Cloud(CloudError::NormalCountMismatch { .. }) => {
+                        (S::UNPROCESSABLE_ENTITY, "invalid_cloud")
+                    }
+                    ReadError::UnknownFormat(_) => {
+                        (S::UNSUPPORTED_MEDIA_TYPE, "unsupported_media_type")
+                    }
                     _ => (S::BAD_REQUEST, "malformed_cloud"),
                 },
                 ServiceError::Plan(error) => match error {
@@ -90,7 +101,9 @@ impl ApiError {
                 },
                 ServiceError::Pool(error) => match error {
                     PoolError::Busy { .. } => (S::SERVICE_UNAVAILABLE, "overloaded"),
-                    PoolError::DeadlineExceeded { .. } => (S::SERVICE_UNAVAILABLE, "deadline_exceeded"),
+                    PoolError::DeadlineExceeded { .. } => {
+                        (S::SERVICE_UNAVAILABLE, "deadline_exceeded")
+                    }
                     PoolError::Closed => (S::SERVICE_UNAVAILABLE, "shutting_down"),
                     PoolError::JobPanicked => (S::INTERNAL_SERVER_ERROR, "internal"),
                 },
@@ -114,11 +127,19 @@ impl IntoResponse for ApiError {
             Self::InvalidParameter { name, .. } => Some(name.as_str()),
             _ => None,
         };
-        let body = ErrorBody { error: ErrorDetail { code, message, parameter } };
+        let body = ErrorBody {
+            error: ErrorDetail {
+                code,
+                message,
+                parameter,
+            },
+        };
         let mut response = (status, Json(body)).into_response();
         if let Self::Service(ServiceError::Pool(PoolError::Busy { retry_after, .. })) = &self {
             let seconds = retry_after.as_secs().max(1);
-            response.headers_mut().insert(header::RETRY_AFTER, HeaderValue::from(seconds));
+            response
+                .headers_mut()
+                .insert(header::RETRY_AFTER, HeaderValue::from(seconds));
         }
         response
     }

@@ -34,13 +34,18 @@ pub fn router(state: AppState) -> Router {
     });
     Endpoint::ALL
         .into_iter()
-        .fold(Router::new(), |router, endpoint| router.route(endpoint.path(), endpoint.handler()))
+        .fold(Router::new(), |router, endpoint| {
+            router.route(endpoint.path(), endpoint.handler())
+        })
         .fallback(routes::fallback::not_found)
         .method_not_allowed_fallback(routes::fallback::method_not_allowed)
         // The planning routes read their bodies themselves (see `cloud_body`); this keeps any
         // built-in body extractor to the same limit.
         .layer(DefaultBodyLimit::max(state.max_body_bytes))
-        .layer(middleware::from_fn_with_state(state.clone(), request_metrics::record_request))
+        .layer(middleware::from_fn_with_state(
+            state.clone(),
+            request_metrics::record_request,
+        ))
         .layer(trace)
         .with_state(state)
 }

@@ -20,7 +20,10 @@ impl Params {
         let mut params = BTreeMap::new();
         for (name, value) in pairs {
             if !known.contains(&name.as_str()) {
-                return Err(ApiError::parameter(name, format!("unknown parameter; this route takes {}", known.join(", "))));
+                return Err(ApiError::parameter(
+                    name,
+                    format!("unknown parameter; this route takes {}", known.join(", ")),
+                ));
             }
             if params.contains_key(&name) {
                 return Err(ApiError::parameter(name, "given more than once"));
@@ -34,16 +37,29 @@ impl Params {
     fn parsed<T: FromStr>(&self, name: &str, expected: &str) -> Result<Option<T>, ApiError> {
         self.0
             .get(name)
-            .map(|v| v.trim().parse::<T>().map_err(|_| ApiError::parameter(name, format!("expected {expected}, got '{v}'"))))
+            .map(|v| {
+                v.trim().parse::<T>().map_err(|_| {
+                    ApiError::parameter(name, format!("expected {expected}, got '{v}'"))
+                })
+            })
             .transpose()
     }
 
     /// A number that must pass `valid`.
-    fn number(&self, name: &str, default: f64, valid: fn(f64) -> bool, expected: &str) -> Result<f64, ApiError> {
+    fn number(
+        &self,
+        name: &str,
+        default: f64,
+        valid: fn(f64) -> bool,
+        expected: &str,
+    ) -> Result<f64, ApiError> {
         match self.parsed::<f64>(name, expected)? {
             None => Ok(default),
             Some(x) if valid(x) => Ok(x),
-            Some(_) => Err(ApiError::parameter(name, format!("expected {expected}, got '{}'", self.0[name]))),
+            Some(_) => Err(ApiError::parameter(
+                name,
+                format!("expected {expected}, got '{}'", self.0[name]),
+            )),
         }
     }
 
@@ -52,21 +68,31 @@ impl Params {
             None => Ok(default),
             Some(v) if v == "true" || v == "1" => Ok(true),
             Some(v) if v == "false" || v == "0" => Ok(false),
-            Some(_) => Err(ApiError::parameter(name, format!("expected true or false, got '{}'", self.0[name]))),
+            Some(_) => Err(ApiError::parameter(
+                name,
+                format!("expected true or false, got '{}'", self.0[name]),
+            )),
         }
     }
 
     /// `include=mesh,parts,descriptor` (any subset, any order): the three flags.
     fn include(&self) -> Result<[bool; 3], ApiError> {
         let mut flags = [false; 3];
-        let Some(list) = self.0.get("include") else { return Ok(flags) };
+        let Some(list) = self.0.get("include") else {
+            return Ok(flags);
+        };
         for item in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
             match item {
                 "mesh" => flags[0] = true,
                 "parts" => flags[1] = true,
                 "descriptor" => flags[2] = true,
                 other => {
-                    return Err(ApiError::parameter("include", format!("unknown item '{other}'; expected a comma list of mesh, parts, descriptor")));
+                    return Err(ApiError::parameter(
+                        "include",
+                        format!(
+                            "unknown item '{other}'; expected a comma list of mesh, parts, descriptor"
+                        ),
+                    ));
                 }
             }
         }
@@ -85,7 +111,9 @@ impl<S: Send + Sync> FromRequestParts<S> for AnalyzeQuery {
         let params = Params::parse(parts, &["seed", "include"])?;
         let [include_mesh, include_parts, include_descriptor] = params.include()?;
         Ok(Self(AnalyzeRequest {
-            seed: params.parsed("seed", "an integer from 0 to 2^64-1")?.unwrap_or(0),
+            seed: params
+                .parsed("seed", "an integer from 0 to 2^64-1")?
+                .unwrap_or(0),
             include_mesh,
             include_parts,
             include_descriptor,
@@ -104,25 +132,58 @@ impl<S: Send + Sync> FromRequestParts<S> for GraspQuery {
     type Rejection = ApiError;
 
     async fn from_request_parts(parts: &mut Parts, _: &S) -> Result<Self, ApiError> {
-        let params = Params::parse(parts, &["hand", "mu", "samples", "threshold", "seed", "learn", "include"])?;
+        let params = Params::parse(
+            parts,
+            &[
+                "hand",
+                "mu",
+                "samples",
+                "threshold",
+                "seed",
+                "learn",
+                "include",
+            ],
+        )?;
         let defaults = GraspRequest::default();
         let hand = match params.0.get("hand").map(String::as_str) {
             None => defaults.hand,
             Some("barrett") => Hand::Barrett,
             Some("none") => Hand::None,
-            Some(other) => return Err(ApiError::parameter("hand", format!("expected barrett or none, got '{other}'"))),
+            Some(other) => {
+                return Err(ApiError::parameter(
+                    "hand",
+                    format!("expected barrett or none, got '{other}'"),
+                ));
+            }
         };
-        let samples = params.parsed::<usize>("samples", &format!("an integer from 1 to {MAX_SAMPLES}"))?.unwrap_or(defaults.samples);
+        let samples = params
+            .parsed::<usize>("samples", &format!("an integer from 1 to {MAX_SAMPLES}"))?
+            .unwrap_or(defaults.samples);
         if !(1..=MAX_SAMPLES).contains(&samples) {
-            return Err(ApiError::parameter("samples", format!("expected an integer from 1 to {MAX_SAMPLES}, got {samples}")));
+            return Err(ApiError::parameter(
+                "samples",
+                format!("expected an integer from 1 to {MAX_SAMPLES}, got {samples}"),
+            ));
         }
         let [include_mesh, include_parts, include_descriptor] = params.include()?;
         Ok(Self(GraspRequest {
             hand,
-            mu: params.number("mu", defaults.mu, |x| x.is_finite() && x >= 0.0, "a finite number >= 0")?,
+            mu: params.number(
+                "mu",
+                defaults.mu,
+                |x| x.is_finite() && x >= 0.0,
+                "a finite number >= 0",
+            )?,
             samples,
-            threshold: params.number("threshold", defaults.threshold, |x| x >= 0.0, "a number >= 0 (inf runs all samples)")?,
-            seed: params.parsed("seed", "an integer from 0 to 2^64-1")?.unwrap_or(defaults.seed),
+            threshold: params.number(
+                "threshold",
+                defaults.threshold,
+                |x| x >= 0.0,
+                "a number >= 0 (inf runs all samples)",
+            )?,
+            seed: params
+                .parsed("seed", "an integer from 0 to 2^64-1")?
+                .unwrap_or(defaults.seed),
             learn: params.boolean("learn", defaults.learn)?,
             include_mesh,
             include_parts,

@@ -9,7 +9,11 @@ use axum::response::Response;
 
 use super::AppState;
 
-pub async fn record_request(State(state): State<AppState>, request: Request, next: Next) -> Response {
+pub async fn record_request(
+    State(state): State<AppState>,
+    request: Request,
+    next: Next,
+) -> Response {
     let route = request
         .extensions()
         .get::<MatchedPath>()
@@ -18,6 +22,11 @@ pub async fn record_request(State(state): State<AppState>, request: Request, nex
     let started = Instant::now();
     let response = next.run(request).await;
     let seconds = started.elapsed().as_secs_f64();
-    state.service.metrics().record_request(&route, method.as_str(), response.status().as_u16(), seconds);
+    state.service.metrics().record_request(
+        &route,
+        method.as_str(),
+        response.status().as_u16(),
+        seconds,
+    );
     response
 }

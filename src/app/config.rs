@@ -80,19 +80,32 @@ pub struct ConfigLayer {
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
     #[error("reading config file {path}: {source}")]
-    Read { path: String, source: std::io::Error },
+    Read {
+        path: String,
+        source: std::io::Error,
+    },
     #[error("config file {path}: {message}")]
     Parse { path: String, message: String },
     #[error("{name} must be at least {min}, got {value}")]
-    TooSmall { name: &'static str, min: u64, value: u64 },
+    TooSmall {
+        name: &'static str,
+        min: u64,
+        value: u64,
+    },
 }
 
 impl ConfigLayer {
     /// Reads a TOML config file.
     pub fn from_file(path: &Path) -> Result<Self, ConfigError> {
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Read { path: shown.clone(), source })?;
-        toml::from_str(&text).map_err(|e| ConfigError::Parse { path: shown, message: e.message().to_string() })
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Read {
+            path: shown.clone(),
+            source,
+        })?;
+        toml::from_str(&text).map_err(|e| ConfigError::Parse {
+            path: shown,
+            message: e.message().to_string(),
+        })
     }
 
     /// This layer over `lower`: what this one gives wins.
@@ -112,11 +125,27 @@ impl ConfigLayer {
     pub fn resolve(self) -> Result<ServeConfig, ConfigError> {
         let defaults = ServeConfig::default();
         let at_least = |name, min: u64, value: u64| {
-            if value < min { Err(ConfigError::TooSmall { name, min, value }) } else { Ok(value) }
+            if value < min {
+                Err(ConfigError::TooSmall { name, min, value })
+            } else {
+                Ok(value)
+            }
         };
-        let workers = at_least("workers", 1, self.workers.unwrap_or(defaults.workers) as u64)? as usize;
-        let deadline_ms = at_least("deadline-ms", 1, self.deadline_ms.unwrap_or(DEFAULT_DEADLINE_MS))?;
-        let max_body_mb = at_least("max-body-mb", 1, self.max_body_mb.unwrap_or(DEFAULT_MAX_BODY_MB) as u64)? as usize;
+        let workers = at_least(
+            "workers",
+            1,
+            self.workers.unwrap_or(defaults.workers) as u64,
+        )? as usize;
+        let deadline_ms = at_least(
+            "deadline-ms",
+            1,
+            self.deadline_ms.unwrap_or(DEFAULT_DEADLINE_MS),
+        )?;
+        let max_body_mb = at_least(
+            "max-body-mb",
+            1,
+            self.max_body_mb.unwrap_or(DEFAULT_MAX_BODY_MB) as u64,
+        )? as usize;
         Ok(ServeConfig {
             listen: self.listen.unwrap_or(defaults.listen),
             database: self.db.unwrap_or(defaults.database),
@@ -135,23 +164,40 @@ mod tests {
 
     #[test]
     fn flags_win_over_the_file_and_the_file_over_defaults() {
-        let file: ConfigLayer = toml::from_str("workers = 3\nqueue = 5\nlog_format = \"json\"\n").unwrap();
-        let flags = ConfigLayer { queue: Some(1), ..Default::default() };
+        let file: ConfigLayer =
+            toml::from_str("workers = 3\nqueue = 5\nlog_format = \"json\"\n").unwrap();
+        let flags = ConfigLayer {
+            queue: Some(1),
+            ..Default::default()
+        };
         let config = flags.over(file).resolve().unwrap();
-        assert_eq!((config.workers, config.queue, config.log_format), (3, 1, LogFormat::Json));
+        assert_eq!(
+            (config.workers, config.queue, config.log_format),
+            (3, 1, LogFormat::Json)
+        );
         assert_eq!(config.listen, "127.0.0.1:8080".parse().unwrap());
         assert_eq!(config.max_body_bytes, 64 << 20);
     }
 
     #[test]
     fn the_queue_defaults_to_twice_the_workers() {
-        let config = ConfigLayer { workers: Some(4), ..Default::default() }.resolve().unwrap();
+        let config = ConfigLayer {
+            workers: Some(4),
+            ..Default::default()
+        }
+        .resolve()
+        .unwrap();
         assert_eq!(config.queue, 8);
     }
 
     #[test]
     fn zero_workers_and_unknown_keys_are_refused() {
-        let error = ConfigLayer { workers: Some(0), ..Default::default() }.resolve().unwrap_err();
+        let error = ConfigLayer {
+            workers: Some(0),
+            ..Default::default()
+        }
+        .resolve()
+        .unwrap_err();
         assert_eq!(error.to_string(), "workers must be at least 1, got 0");
         assert!(toml::from_str::<ConfigLayer>("wokers = 2").is_err());
     }

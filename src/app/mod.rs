@@ -30,7 +30,10 @@ pub enum StartError {
     #[error("opening database {path}: {source}")]
     Database { path: String, source: sqlx::Error },
     #[error("listening on {address}: {source}")]
-    Listen { address: SocketAddr, source: std::io::Error },
+    Listen {
+        address: SocketAddr,
+        source: std::io::Error,
+    },
 }
 
 /// A server bound to its address, not yet serving.
@@ -44,22 +47,41 @@ pub struct Application {
 impl Application {
     /// Opens and migrates the database, builds the pool and the router, and binds the listener.
     pub async fn build(config: ServeConfig) -> Result<Self, StartError> {
-        let database = open_database(&config.database).await.map_err(|source| StartError::Database {
-            path: config.database.display().to_string(),
-            source,
-        })?;
+        let database =
+            open_database(&config.database)
+                .await
+                .map_err(|source| StartError::Database {
+                    path: config.database.display().to_string(),
+                    source,
+                })?;
         let metrics = Metrics::new();
-        let pool_config = PoolConfig { workers: config.workers, queue: config.queue, deadline: config.deadline };
+        let pool_config = PoolConfig {
+            workers: config.workers,
+            queue: config.queue,
+            deadline: config.deadline,
+        };
         let pool = WorkerPool::new(pool_config, metrics.clone());
         let service = Service::new(pool, database, metrics);
-        let listener = TcpListener::bind(config.listen)
-            .await
-            .map_err(|source| StartError::Listen { address: config.listen, source })?;
-        let address = listener
-            .local_addr()
-            .map_err(|source| StartError::Listen { address: config.listen, source })?;
-        let state = AppState { service, max_body_bytes: config.max_body_bytes };
-        Ok(Self { listener, address, state })
+        let listener =
+            TcpListener::bind(config.listen)
+                .await
+                .map_err(|source| StartError::Listen {
+                    address: config.listen,
+                    source,
+                })?;
+        let address = listener.local_addr().map_err(|source| StartError::Listen {
+            address: config.listen,
+            source,
+        })?;
+        let state = AppState {
+            service,
+            max_body_bytes: config.max_body_bytes,
+        };
+        Ok(Self {
+            listener,
+            address,
+            state,
+        })
     }
 
     /// The address the server listens on (the real port when `listen` asked for port 0).
@@ -74,8 +96,15 @@ impl Application {
 
     /// Serves until `shutdown` resolves, then stops accepting connections, lets the requests
     /// in flight finish, waits for cancelled jobs to stop and closes the database.
-    pub async fn run_until(self, shutdown: impl Future<Output = ()> + Send + 'static) -> std::io::Result<()> {
-        let Self { listener, address, state } = self;
+    pub async fn run_until(
+        self,
+        shutdown: impl Future<Output = ()> + Send + 'static,
+    ) -> std::io::Result<()> {
+        let Self {
+            listener,
+            address,
+            state,
+        } = self;
         let config = state.service.pool().config();
         tracing::info!(
             %address,
@@ -86,9 +115,14 @@ impl Application {
             "graspd listening"
         );
         let app = router(state.clone());
-        axum::serve(listener, app).with_graceful_shutdown(shutdown).await?;
+        axum::serve(listener, app)
+            .with_graceful_shutdown(shutdown)
+            .await?;
         if !state.service.pool().drain(DRAIN_PATIENCE).await {
-            tracing::warn!("planning jobs still running after {} s; exiting anyway", DRAIN_PATIENCE.as_secs());
+            tracing::warn!(
+                "planning jobs still running after {} s; exiting anyway",
+                DRAIN_PATIENCE.as_secs()
+            );
         }
         state.service.close().await;
         tracing::info!("graspd stopped");

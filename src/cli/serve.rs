@@ -62,7 +62,11 @@ pub fn run(args: ServeArgs) -> Result<(), String> {
         .build()
         .map_err(|e| format!("starting the runtime: {e}"))?;
     runtime.block_on(async {
-        let app = Application::build(config).await.map_err(|e| e.to_string())?;
-        app.run_until_stopped().await.map_err(|e| format!("serving: {e}"))
+        let app = Application::build(config)
+            .await
+            .map_err(|e| e.to_string())?;
+        app.run_until_stopped()
+            .await
+            .map_err(|e| format!("serving: {e}"))
     })
 }

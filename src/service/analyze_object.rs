@@ -29,7 +29,10 @@ impl Service {
         format: CloudFormat,
         request: &AnalyzeRequest,
     ) -> Result<Analysis, ServiceError> {
-        let options = AnalyzeOptions { seed: request.seed, ..AnalyzeOptions::default() };
+        let options = AnalyzeOptions {
+            seed: request.seed,
+            ..AnalyzeOptions::default()
+        };
         let job = move |cancel: &Cancel| -> Result<Analysis, ServiceError> {
             let cloud = tracing::info_span!("read_cloud", format = %format, bytes = body.len())
                 .in_scope(|| read_cloud(&body, format))?;

@@ -30,7 +30,11 @@ pub struct Service {
 
 impl Service {
     pub fn new(pool: WorkerPool, database: SqlitePool, metrics: Arc<Metrics>) -> Self {
-        Self { pool, database, metrics }
+        Self {
+            pool,
+            database,
+            metrics,
+        }
     }
 
     /// Takes a place on the worker pool for one planning request, or says the server is busy.

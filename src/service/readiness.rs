@@ -28,14 +28,19 @@ impl Service {
             let created: (String,) = sqlx::query_as("SELECT created_at FROM instance WHERE id = 1")
                 .fetch_one(&self.database)
                 .await?;
-            let migrations: (i64,) = sqlx::query_as("SELECT COUNT(*) FROM _sqlx_migrations WHERE success")
-                .fetch_one(&self.database)
-                .await?;
+            let migrations: (i64,) =
+                sqlx::query_as("SELECT COUNT(*) FROM _sqlx_migrations WHERE success")
+                    .fetch_one(&self.database)
+                    .await?;
             Ok::<_, sqlx::Error>((created.0, migrations.0))
         };
         let (database_created, migrations) = tokio::time::timeout(PATIENCE, query)
             .await
             .map_err(|_| sqlx::Error::PoolTimedOut)??;
-        Ok(Readiness { status: "ready", database_created, migrations })
+        Ok(Readiness {
+            status: "ready",
+            database_created,
+            migrations,
+        })
     }
 }

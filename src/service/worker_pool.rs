@@ -38,7 +38,10 @@ pub struct PoolConfig {
 pub enum PoolError {
     /// Every worker is busy and the queue is full.
     #[error("the server is busy: all {capacity} planning slots are taken; retry in {} s", retry_after.as_secs())]
-    Busy { capacity: usize, retry_after: Duration },
+    Busy {
+        capacity: usize,
+        retry_after: Duration,
+    },
     /// The request waited and ran longer than its deadline; its work was cancelled.
     #[error("planning did not finish within the deadline of {} ms", deadline.as_millis())]
     DeadlineExceeded { deadline: Duration },
@@ -89,7 +92,10 @@ impl WorkerPool {
     /// Takes a place for one request, or says at once that there is none.
     pub fn admit(&self) -> Result<Admission, PoolError> {
         match Arc::clone(&self.admission).try_acquire_owned() {
-            Ok(permit) => Ok(Admission { permit, pool: self.clone() }),
+            Ok(permit) => Ok(Admission {
+                permit,
+                pool: self.clone(),
+            }),
             Err(TryAcquireError::NoPermits) => {
                 self.metrics.record_rejection(Rejection::Busy);
                 Err(PoolError::Busy {
@@ -122,7 +128,10 @@ impl Admission {
         F: FnOnce(&Cancel) -> T + Send + 'static,
         T: Send + 'static,
     {
-        let Admission { permit: admission, pool } = self;
+        let Admission {
+            permit: admission,
+            pool,
+        } = self;
         let cancel = Cancel::new();
         let deadline = pool.config.deadline;
         let metrics = Arc::clone(&pool.metrics);
@@ -148,13 +157,20 @@ impl Admission {
             }
             .instrument(tracing::debug_span!("worker_pool"))
         };
-        let mut watch = RequestWatch { _cancel: CancelOnDrop(cancel.clone()), metrics: Arc::clone(&metrics), answered: false };
+        let mut watch = RequestWatch {
+            _cancel: CancelOnDrop(cancel.clone()),
+            metrics: Arc::clone(&metrics),
+            answered: false,
+        };
         let result = match tokio::time::timeout(deadline, work).await {
             Ok(result) => result,
             Err(_) => {
                 cancel.cancel();
                 metrics.record_rejection(Rejection::Deadline);
-                tracing::warn!(deadline_ms = deadline.as_millis() as u64, "deadline exceeded: planning cancelled");
+                tracing::warn!(
+                    deadline_ms = deadline.as_millis() as u64,
+                    "deadline exceeded: planning cancelled"
+                );
                 Err(PoolError::DeadlineExceeded { deadline })
             }
         };
@@ -198,7 +214,11 @@ mod tests {
     use std::time::Instant;
 
     fn pool(workers: usize, queue: usize, deadline_ms: u64) -> WorkerPool {
-        let config = PoolConfig { workers, queue, deadline: Duration::from_millis(deadline_ms) };
+        let config = PoolConfig {
+            workers,
+            queue,
+            deadline: Duration::from_millis(deadline_ms),
+        };
         WorkerPool::new(config, Metrics::new())
     }
 
@@ -219,7 +239,10 @@ mod tests {
         let a = pool.admit().unwrap();
         let b = pool.admit().unwrap();
         let started = Instant::now();
-        assert!(matches!(pool.admit(), Err(PoolError::Busy { capacity: 2, .. })));
+        assert!(matches!(
+            pool.admit(),
+            Err(PoolError::Busy { capacity: 2, .. })
+        ));
         assert!(started.elapsed() < Duration::from_millis(10));
         drop((a, b));
         assert!(pool.admit().is_ok());
@@ -234,7 +257,12 @@ mod tests {
         let result = pool
             .admit()
             .unwrap()
-            .run(move |cancel| seen.store(spin_until_cancelled(cancel, Duration::from_secs(5)), Ordering::SeqCst))
+            .run(move |cancel| {
+                seen.store(
+                    spin_until_cancelled(cancel, Duration::from_secs(5)),
+                    Ordering::SeqCst,
+                )
+            })
             .await;
         assert!(matches!(result, Err(PoolError::DeadlineExceeded { .. })));
         assert!(started.elapsed() < Duration::from_millis(150));
@@ -250,15 +278,21 @@ mod tests {
         let pool = pool(1, 0, 10_000);
         let stopped = Arc::new(AtomicBool::new(false));
         let seen = Arc::clone(&stopped);
-        let request = pool
-            .admit()
-            .unwrap()
-            .run(move |cancel| seen.store(spin_until_cancelled(cancel, Duration::from_secs(5)), Ordering::SeqCst));
+        let request = pool.admit().unwrap().run(move |cancel| {
+            seen.store(
+                spin_until_cancelled(cancel, Duration::from_secs(5)),
+                Ordering::SeqCst,
+            )
+        });
         let _ = tokio::time::timeout(Duration::from_millis(30), request).await;
         tokio::time::sleep(Duration::from_millis(20)).await;
         assert!(stopped.load(Ordering::SeqCst));
         assert_eq!(pool.metrics.in_flight(), 0);
-        assert!(pool.metrics.render().contains("graspd_rejections_total{reason=\"client_gone\"} 1"));
+        assert!(
+            pool.metrics
+                .render()
+                .contains("graspd_rejections_total{reason=\"client_gone\"} 1")
+        );
     }
 
     #[tokio::test]

@@ -24,7 +24,9 @@ impl FromStr for LogFormat {
         match name.to_ascii_lowercase().as_str() {
             "human" => Ok(Self::Human),
             "json" => Ok(Self::Json),
-            other => Err(format!("unknown log format '{other}' (expected human or json)")),
+            other => Err(format!(
+                "unknown log format '{other}' (expected human or json)"
+            )),
         }
     }
 }
@@ -33,9 +35,15 @@ impl FromStr for LogFormat {
 /// no-op: the first subscriber stays.
 pub fn init_logging(format: LogFormat) {
     let filter = EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new("info"));
-    let builder = tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr);
+    let builder = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr);
     let _ = match format {
         LogFormat::Human => builder.try_init(),
-        LogFormat::Json => builder.json().with_current_span(true).with_span_list(true).try_init(),
+        LogFormat::Json => builder
+            .json()
+            .with_current_span(true)
+            .with_span_list(true)
+            .try_init(),
     };
 }

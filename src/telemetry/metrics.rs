@@ -48,7 +48,10 @@ struct Histogram {
 
 impl Histogram {
     fn observe(&mut self, seconds: f64) {
-        let bucket = BUCKETS.iter().position(|&b| seconds <= b).unwrap_or(BUCKETS.len());
+        let bucket = BUCKETS
+            .iter()
+            .position(|&b| seconds <= b)
+            .unwrap_or(BUCKETS.len());
         self.counts[bucket] += 1;
         self.sum += seconds;
         self.count += 1;
@@ -129,15 +132,20 @@ impl Metrics {
         let mut stages = lock(&self.stages);
         match stages.get_mut(stage) {
             Some(histogram) => histogram.observe(milliseconds / 1e3),
-            None => stages.entry(stage.to_string()).or_default().observe(milliseconds / 1e3),
+            None => stages
+                .entry(stage.to_string())
+                .or_default()
+                .observe(milliseconds / 1e3),
         }
     }
 
     /// What one grasp search did (paper V-E reports the force-closure share of the samples).
     pub fn record_search(&self, sampled: u64, force_closure: u64, collision_rejected: u64) {
         self.triplets_sampled.fetch_add(sampled, Ordering::Relaxed);
-        self.triplets_force_closure.fetch_add(force_closure, Ordering::Relaxed);
-        self.triplets_collision_rejected.fetch_add(collision_rejected, Ordering::Relaxed);
+        self.triplets_force_closure
+            .fetch_add(force_closure, Ordering::Relaxed);
+        self.triplets_collision_rejected
+            .fetch_add(collision_rejected, Ordering::Relaxed);
     }
 
     /// Counts one request waiting for a worker until the guard drops.
@@ -162,14 +170,22 @@ impl Metrics {
 
     fn guard(self: &Arc<Self>, gauge: fn(&Metrics) -> &AtomicI64) -> GaugeGuard {
         gauge(self).fetch_add(1, Ordering::Relaxed);
-        GaugeGuard { metrics: Arc::clone(self), gauge }
+        GaugeGuard {
+            metrics: Arc::clone(self),
+            gauge,
+        }
     }
 
     /// All series in the Prometheus text exposition format.
     pub fn render(&self) -> String {
         let mut out = String::new();
         let requests = lock(&self.requests).clone();
-        header(&mut out, "graspd_http_requests_total", "counter", "HTTP requests answered, by route, method and status.");
+        header(
+            &mut out,
+            "graspd_http_requests_total",
+            "counter",
+            "HTTP requests answered, by route, method and status.",
+        );
         for ((route, method, status), h) in &requests {
             let _ = writeln!(
                 out,
@@ -178,35 +194,89 @@ impl Metrics {
                 h.count
             );
         }
-        header(&mut out, "graspd_http_request_duration_seconds", "histogram", "Time from request to response, by route, method and status.");
+        header(
+            &mut out,
+            "graspd_http_request_duration_seconds",
+            "histogram",
+            "Time from request to response, by route, method and status.",
+        );
         for ((route, method, status), h) in &requests {
-            let labels = format!("route=\"{}\",method=\"{method}\",status=\"{status}\"", escape(route));
+            let labels = format!(
+                "route=\"{}\",method=\"{method}\",status=\"{status}\"",
+                escape(route)
+            );
             h.render(&mut out, "graspd_http_request_duration_seconds", &labels);
         }
         let gauges = [
-            ("graspd_queue_depth", "Requests admitted and waiting for a worker.", &self.queue_depth),
-            ("graspd_in_flight", "Planning jobs running on the worker pool.", &self.in_flight),
-            ("graspd_workers", "Size of the worker pool (--workers).", &self.workers),
-            ("graspd_queue_capacity", "Requests that may wait for a worker (--queue).", &self.queue_capacity),
+            (
+                "graspd_queue_depth",
+                "Requests admitted and waiting for a worker.",
+                &self.queue_depth,
+            ),
+            (
+                "graspd_in_flight",
+                "Planning jobs running on the worker pool.",
+                &self.in_flight,
+            ),
+            (
+                "graspd_workers",
+                "Size of the worker pool (--workers).",
+                &self.workers,
+            ),
+            (
+                "graspd_queue_capacity",
+                "Requests that may wait for a worker (--queue).",
+                &self.queue_capacity,
+            ),
         ];
         for (name, help, value) in gauges {
             header(&mut out, name, "gauge", help);
             let _ = writeln!(out, "{name} {}", value.load(Ordering::Relaxed));
         }
-        header(&mut out, "graspd_rejections_total", "counter", "Requests turned away (busy) or abandoned (deadline, client gone).");
+        header(
+            &mut out,
+            "graspd_rejections_total",
+            "counter",
+            "Requests turned away (busy) or abandoned (deadline, client gone).",
+        );
         let rejections = lock(&self.rejections).clone();
         for rejection in [Rejection::Busy, Rejection::Deadline, Rejection::ClientGone] {
             let count = rejections.get(&rejection).copied().unwrap_or(0);
-            let _ = writeln!(out, "graspd_rejections_total{{reason=\"{}\"}} {count}", rejection.label());
+            let _ = writeln!(
+                out,
+                "graspd_rejections_total{{reason=\"{}\"}} {count}",
+                rejection.label()
+            );
         }
-        header(&mut out, "graspd_stage_duration_seconds", "histogram", "Time of each pipeline stage.");
+        header(
+            &mut out,
+            "graspd_stage_duration_seconds",
+            "histogram",
+            "Time of each pipeline stage.",
+        );
         for (stage, h) in lock(&self.stages).iter() {
-            h.render(&mut out, "graspd_stage_duration_seconds", &format!("stage=\"{}\"", escape(stage)));
+            h.render(
+                &mut out,
+                "graspd_stage_duration_seconds",
+                &format!("stage=\"{}\"", escape(stage)),
+            );
         }
         let triplets = [
-            ("graspd_triplets_sampled_total", "Contact triplets sampled by grasp searches.", &self.triplets_sampled),
-            ("graspd_triplets_force_closure_total", "Sampled triplets with force closure.", &self.triplets_force_closure),
-            ("graspd_triplets_collision_rejected_total", "Hand configurations rejected for collision.", &self.triplets_collision_rejected),
+            (
+                "graspd_triplets_sampled_total",
+                "Contact triplets sampled by grasp searches.",
+                &self.triplets_sampled,
+            ),
+            (
+                "graspd_triplets_force_closure_total",
+                "Sampled triplets with force closure.",
+                &self.triplets_force_closure,
+            ),
+            (
+                "graspd_triplets_collision_rejected_total",
+                "Hand configurations rejected for collision.",
+                &self.triplets_collision_rejected,
+            ),
         ];
         for (name, help, value) in triplets {
             header(&mut out, name, "counter", help);
@@ -222,13 +292,18 @@ fn header(out: &mut String, name: &str, kind: &str, help: &str) {
 
 /// A label value with `\`, `"` and newlines escaped, as the text format requires.
 fn escape(value: &str) -> String {
-    value.replace('\\', "\\\\").replace('"', "\\\"").replace('\n', "\\n")
+    value
+        .replace('\\', "\\\\")
+        .replace('"', "\\\"")
+        .replace('\n', "\\n")
 }
 
 /// Locks a mutex, going on with the data if a thread panicked while holding it: a counter
 /// is still a counter.
 fn lock<T>(mutex: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
-    mutex.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    mutex
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 #[cfg(test)]

@@ -3,7 +3,9 @@
 use axum::Json;
 use axum::extract::State;
 
-use crate::api::{Admitted, AnalyzeQuery, AnalyzeResponse, ApiError, AppState, CloudBody, CloudType};
+use crate::api::{
+    Admitted, AnalyzeQuery, AnalyzeResponse, ApiError, AppState, CloudBody, CloudType,
+};
 
 pub async fn analyze(
     State(state): State<AppState>,
@@ -12,6 +14,9 @@ pub async fn analyze(
     Admitted(admission): Admitted,
     CloudBody(body): CloudBody,
 ) -> Result<Json<AnalyzeResponse>, ApiError> {
-    let analysis = state.service.analyze_object(admission, body, format, &request).await?;
+    let analysis = state
+        .service
+        .analyze_object(admission, body, format, &request)
+        .await?;
     Ok(Json(AnalyzeResponse::new(analysis, &request)))
 }

@@ -3,7 +3,7 @@
 use axum::Json;
 use axum::extract::State;
 
-use crate::api::{ApiError, AppState, Admitted, CloudBody, CloudType, GraspQuery};
+use crate::api::{Admitted, ApiError, AppState, CloudBody, CloudType, GraspQuery};
 
 pub async fn grasp(
     State(state): State<AppState>,
@@ -12,5 +12,10 @@ pub async fn grasp(
     Admitted(admission): Admitted,
     CloudBody(body): CloudBody,
 ) -> Result<Json<serde_json::Value>, ApiError> {
-    Ok(Json(state.service.plan_grasp(admission, body, format, request).await?))
+    Ok(Json(
+        state
+            .service
+            .plan_grasp(admission, body, format, request)
+            .await?,
+    ))
 }

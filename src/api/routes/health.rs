@@ -12,5 +12,10 @@ pub async fn healthz() -> Json<Value> {
 }
 
 pub async fn readyz(State(state): State<AppState>) -> Result<Json<Readiness>, ApiError> {
-    state.service.readiness().await.map(Json).map_err(ApiError::NotReady)
+    state
+        .service
+        .readiness()
+        .await
+        .map(Json)
+        .map_err(ApiError::NotReady)
 }

@@ -26,7 +26,14 @@ pub enum Endpoint {
 
 impl Endpoint {
     /// All routes, in the order of the document.
-    pub const ALL: [Endpoint; 6] = [Self::Grasp, Self::Analyze, Self::Healthz, Self::Readyz, Self::Metrics, Self::OpenApi];
+    pub const ALL: [Endpoint; 6] = [
+        Self::Grasp,
+        Self::Analyze,
+        Self::Healthz,
+        Self::Readyz,
+        Self::Metrics,
+        Self::OpenApi,
+    ];
 
     /// The HTTP method, upper case.
     pub fn method(self) -> &'static str {
