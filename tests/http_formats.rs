@@ -13,10 +13,20 @@ use serde_json::Value;
 /// `graspd analyze FILE --seed SEED` as the command line prints it, without the timings.
 fn cli_object(file: &std::path::Path, seed: u64) -> Value {
     let output = Command::new(env!("CARGO_BIN_EXE_graspd"))
-        .args(["analyze", &file.display().to_string(), "--seed", &seed.to_string()])
+        .args([
+            "analyze",
+            &file.display().to_string(),
+            "--seed",
+            &seed.to_string(),
+        ])
         .output()
         .expect("graspd runs");
-    assert!(output.status.success(), "graspd analyze {}: {}", file.display(), String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "graspd analyze {}: {}",
+        file.display(),
+        String::from_utf8_lossy(&output.stderr)
+    );
     let mut object: Value = serde_json::from_slice(&output.stdout).expect("stdout is JSON");
     object.as_object_mut().expect("object").remove("timings_ms");
     object
@@ -45,9 +55,16 @@ async fn every_full_cloud_in_every_format_gets_the_command_lines_analysis() {
             let response = server.post(&path, content_type, body).await;
             assert_eq!(response.status(), 200, "{id} as {extension}");
             let mut answer = assert_documented("POST", "/v1/analyze", response).await;
-            let timings = answer.as_object_mut().unwrap().remove("timings_ms").expect("timings_ms");
+            let timings = answer
+                .as_object_mut()
+                .unwrap()
+                .remove("timings_ms")
+                .expect("timings_ms");
             assert!(timings["total"].as_f64().unwrap() > 0.0);
-            assert_eq!(answer, expected, "{id} as {extension}: HTTP and command line differ");
+            assert_eq!(
+                answer, expected,
+                "{id} as {extension}: HTTP and command line differ"
+            );
             checked += 1;
         }
     }

@@ -1,13 +1,20 @@
-//! The request body of the planning routes: its format from `Content-Type` (415 otherwise)
-//! and its bytes, read frame by frame up to the body limit (413 past it, without reading on).
+//! The request of a planning route, taken apart in the order that keeps the server cheap to
+//! refuse: query (422), `Content-Type` (415), a place on the worker pool (503), and only then
+//! the body, read frame by frame up to the body limit (413 past it, without reading on).
 //!
 //! The body is read here rather than by axum's `Bytes` extractor so that a declared
 //! `Content-Length` over the limit is refused before a byte is read and a chunked body is
-//! cut off at the limit; axum's own `DefaultBodyLimit` (2 MB by default) does not apply to
-//! a body read this way.
+//! cut off at the limit; axum's `DefaultBodyLimit` does not apply to a body read this way.
+//!
+//! A request refused before its body is read still has its body discarded (read and
+//! dropped, never buffered, up to the limit) by a task of its own while the answer goes
+//! out: an HTTP/1 client that is still sending would otherwise see its connection reset
+//! instead of the answer.
+
+use std::time::Duration;
 
 use axum::body::Body;
-use axum::extract::{FromRequest, FromRequestParts, Request};
+use axum::extract::{FromRequest, Request};
 use axum::http::header::{CONTENT_LENGTH, CONTENT_TYPE};
 use axum::http::request::Parts;
 use bytes::{Bytes, BytesMut};
@@ -15,48 +22,70 @@ use http_body_util::BodyExt;
 
 use super::{ApiError, AppState};
 use crate::io::CloudFormat;
+use crate::service::Admission;
 
-/// The cloud format named by the request's `Content-Type`.
-#[derive(Debug, Clone, Copy)]
-pub struct CloudType(pub CloudFormat);
+/// How long a refused request's body is read and discarded at most.
+const DISCARD_PATIENCE: Duration = Duration::from_secs(10);
 
-impl<S: Send + Sync> FromRequestParts<S> for CloudType {
-    type Rejection = ApiError;
-
-    async fn from_request_parts(parts: &mut Parts, _: &S) -> Result<Self, ApiError> {
-        let content_type = parts
-            .headers
-            .get(CONTENT_TYPE)
-            .map(|v| String::from_utf8_lossy(v.as_bytes()).into_owned());
-        content_type
-            .as_deref()
-            .and_then(CloudFormat::from_content_type)
-            .map(CloudType)
-            .ok_or(ApiError::UnsupportedMediaType { content_type })
-    }
+/// Query parameters of a planning route, validated from the request line.
+pub trait PlanningQuery: Sized + Send {
+    fn from_parts(parts: &Parts) -> Result<Self, ApiError>;
 }
 
-/// The whole body, at most `AppState::max_body_bytes` long.
-#[derive(Debug, Clone)]
-pub struct CloudBody(pub Bytes);
+/// A planning request, checked and admitted, with its whole body.
+#[derive(Debug)]
+pub struct PlanningRequest<Q> {
+    pub query: Q,
+    pub format: CloudFormat,
+    pub admission: Admission,
+    pub body: Bytes,
+}
 
-impl FromRequest<AppState> for CloudBody {
+impl<Q: PlanningQuery> FromRequest<AppState> for PlanningRequest<Q> {
     type Rejection = ApiError;
 
     async fn from_request(request: Request, state: &AppState) -> Result<Self, ApiError> {
         let limit = state.max_body_bytes;
-        let declared = request
-            .headers()
+        let (parts, body) = request.into_parts();
+        let declared = parts
+            .headers
             .get(CONTENT_LENGTH)
             .and_then(|v| v.to_str().ok())
             .and_then(|v| v.parse::<u64>().ok());
         if declared.is_some_and(|length| length > limit as u64) {
             return Err(ApiError::BodyTooLarge { limit });
         }
-        let bytes =
-            read_limited(request.into_body(), limit, declared.unwrap_or(0) as usize).await?;
-        Ok(CloudBody(bytes))
+        let checked = Q::from_parts(&parts).and_then(|query| {
+            let format = cloud_format(&parts)?;
+            Ok((query, format, state.service.admit()?))
+        });
+        let (query, format, admission) = match checked {
+            Ok(checked) => checked,
+            Err(error) => {
+                tokio::spawn(discard(body, limit));
+                return Err(error);
+            }
+        };
+        let body = read_limited(body, limit, declared.unwrap_or(0) as usize).await?;
+        Ok(Self {
+            query,
+            format,
+            admission,
+            body,
+        })
     }
+}
+
+/// The cloud format named by the request's `Content-Type`.
+fn cloud_format(parts: &Parts) -> Result<CloudFormat, ApiError> {
+    let content_type = parts
+        .headers
+        .get(CONTENT_TYPE)
+        .map(|v| String::from_utf8_lossy(v.as_bytes()).into_owned());
+    content_type
+        .as_deref()
+        .and_then(CloudFormat::from_content_type)
+        .ok_or(ApiError::UnsupportedMediaType { content_type })
 }
 
 /// Reads `body` to its end or until it passes `limit` bytes.
@@ -72,4 +101,18 @@ async fn read_limited(mut body: Body, limit: usize, expected: usize) -> Result<B
         }
     }
     Ok(buffer.freeze())
+}
+
+/// Reads and drops `body`, at most `limit` bytes and [`DISCARD_PATIENCE`].
+async fn discard(mut body: Body, limit: usize) {
+    let drain = async {
+        let mut seen = 0usize;
+        while let Some(Ok(frame)) = body.frame().await {
+            seen += frame.data_ref().map_or(0, Bytes::len);
+            if seen > limit {
+                break;
+            }
+        }
+    };
+    let _ = tokio::time::timeout(DISCARD_PATIENCE, drain).await;
 }

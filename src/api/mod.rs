@@ -1,7 +1,6 @@
 //! The HTTP API (SPEC "HTTP contract"): routes, request extractors, the one error type.
 //! Handlers only unpack the request, call a use case of [`crate::service`] and pack the answer.
 
-mod admitted;
 mod analyze_response;
 mod cloud_body;
 mod error;
@@ -16,9 +15,8 @@ use axum::extract::{DefaultBodyLimit, MatchedPath, Request};
 use axum::middleware;
 use tower_http::trace::TraceLayer;
 
-pub use admitted::Admitted;
 pub use analyze_response::AnalyzeResponse;
-pub use cloud_body::{CloudBody, CloudType};
+pub use cloud_body::{PlanningQuery, PlanningRequest};
 pub use error::ApiError;
 pub use mesh_json::MeshJson;
 pub use query_params::{AnalyzeQuery, GraspQuery, MAX_SAMPLES};

@@ -4,10 +4,10 @@
 use std::collections::BTreeMap;
 use std::str::FromStr;
 
-use axum::extract::{FromRequestParts, Query};
+use axum::extract::Query;
 use axum::http::request::Parts;
 
-use super::ApiError;
+use super::{ApiError, PlanningQuery};
 use crate::service::{AnalyzeRequest, GraspRequest, Hand};
 
 /// The parameters of a query by name, each at most once, each one the route knows.
@@ -104,10 +104,8 @@ impl Params {
 #[derive(Debug, Clone)]
 pub struct AnalyzeQuery(pub AnalyzeRequest);
 
-impl<S: Send + Sync> FromRequestParts<S> for AnalyzeQuery {
-    type Rejection = ApiError;
-
-    async fn from_request_parts(parts: &mut Parts, _: &S) -> Result<Self, ApiError> {
+impl PlanningQuery for AnalyzeQuery {
+    fn from_parts(parts: &Parts) -> Result<Self, ApiError> {
         let params = Params::parse(parts, &["seed", "include"])?;
         let [include_mesh, include_parts, include_descriptor] = params.include()?;
         Ok(Self(AnalyzeRequest {
@@ -128,10 +126,8 @@ pub const MAX_SAMPLES: usize = 10_000;
 #[derive(Debug, Clone)]
 pub struct GraspQuery(pub GraspRequest);
 
-impl<S: Send + Sync> FromRequestParts<S> for GraspQuery {
-    type Rejection = ApiError;
-
-    async fn from_request_parts(parts: &mut Parts, _: &S) -> Result<Self, ApiError> {
+impl PlanningQuery for GraspQuery {
+    fn from_parts(parts: &Parts) -> Result<Self, ApiError> {
         let params = Params::parse(
             parts,
             &[

@@ -1,9 +1,10 @@
 //! Use case of `POST /v1/grasp`: a cloud's bytes in, a force-closure grasp out.
 //!
 //! WAITING for `planner::plan_grasp` on main: the request is validated and admitted, its
-//! body read, then the answer is 501 until the planner lands.
+//! body read and parsed as a cloud on the pool, then the answer is 501 until the planner
+//! lands.
 
-use crate::io::CloudFormat;
+use crate::io::{CloudFormat, read_cloud};
 
 use super::{Admission, Service, ServiceError};
 
@@ -62,7 +63,8 @@ impl Service {
         format: CloudFormat,
         request: GraspRequest,
     ) -> Result<serde_json::Value, ServiceError> {
-        drop((admission, body, format, request));
+        drop(request);
+        admission.run(move |_| read_cloud(&body, format)).await??;
         Err(ServiceError::NotImplemented("grasp planning"))
     }
 }

@@ -29,7 +29,10 @@ impl TestServer {
             graspd::telemetry::init_logging(graspd::telemetry::LogFormat::Human);
         }
         let dir = tempfile::tempdir().expect("temporary directory");
-        let mut config = ServeConfig::new(SocketAddr::from(([127, 0, 0, 1], 0)), dir.path().join("graspd.db"));
+        let mut config = ServeConfig::new(
+            SocketAddr::from(([127, 0, 0, 1], 0)),
+            dir.path().join("graspd.db"),
+        );
         config.workers = 2;
         config.queue = 4;
         configure(&mut config);
@@ -43,7 +46,13 @@ impl TestServer {
             .timeout(Duration::from_secs(120))
             .build()
             .expect("client");
-        Self { address, client, dir, shutdown: Some(shutdown), handle }
+        Self {
+            address,
+            client,
+            dir,
+            shutdown: Some(shutdown),
+            handle,
+        }
     }
 
     /// `http://127.0.0.1:PORT` + `path`.
@@ -64,13 +73,22 @@ impl TestServer {
 
     /// GETs `path`.
     pub async fn get(&self, path: &str) -> reqwest::Response {
-        self.client.get(self.url(path)).send().await.expect("request answered")
+        self.client
+            .get(self.url(path))
+            .send()
+            .await
+            .expect("request answered")
     }
 
     /// The value of an unlabelled series of `/metrics`, or of the first series whose line
     /// starts with `series` (name and labels).
     pub async fn metric(&self, series: &str) -> f64 {
-        let text = self.get("/metrics").await.text().await.expect("metrics text");
+        let text = self
+            .get("/metrics")
+            .await
+            .text()
+            .await
+            .expect("metrics text");
         metric_value(&text, series).unwrap_or_else(|| panic!("no series {series} in\n{text}"))
     }
 
@@ -78,7 +96,10 @@ impl TestServer {
     pub async fn wait_until_idle(&self, patience: Duration) -> Duration {
         let started = std::time::Instant::now();
         while self.metric("graspd_in_flight").await > 0.0 {
-            assert!(started.elapsed() < patience, "jobs still running after {patience:?}");
+            assert!(
+                started.elapsed() < patience,
+                "jobs still running after {patience:?}"
+            );
             tokio::time::sleep(Duration::from_millis(2)).await;
         }
         started.elapsed()
@@ -90,7 +111,10 @@ impl TestServer {
             let _ = shutdown.send(());
         }
         let result = tokio::time::timeout(Duration::from_secs(30), &mut self.handle).await;
-        result.expect("server stops").expect("server task").expect("server ran");
+        result
+            .expect("server stops")
+            .expect("server task")
+            .expect("server ran");
     }
 
     /// Sends the shutdown signal without waiting.
@@ -132,29 +156,42 @@ pub fn response_schema(method: &str, path: &str, status: u16) -> Option<Value> {
     if let Some(reference) = response.get("$ref").and_then(Value::as_str) {
         response = resolve(reference).clone();
     }
-    response["content"]["application/json"].get("schema").cloned()
+    response["content"]["application/json"]
+        .get("schema")
+        .cloned()
 }
 
 /// The value a local `$ref` (`#/components/...`) points at.
 pub fn resolve(reference: &str) -> &'static Value {
     let pointer = reference.strip_prefix('#').expect("local reference");
-    openapi().pointer(pointer).unwrap_or_else(|| panic!("dangling reference {reference}"))
+    openapi()
+        .pointer(pointer)
+        .unwrap_or_else(|| panic!("dangling reference {reference}"))
 }
 
-/// Checks `instance` against `schema` (JSON Schema 2020-12, as OpenAPI 3.1 uses), whose
-/// references point into the document's `components`. Panics with every violation.
-pub fn assert_valid(schema: &Value, instance: &Value, what: &str) {
+/// The violations of `schema` (JSON Schema 2020-12, as OpenAPI 3.1 uses, its references
+/// pointing into the document's `components`) by `instance`.
+pub fn violations(schema: &Value, instance: &Value) -> Vec<String> {
     let root = serde_json::json!({
         "$schema": "https://json-schema.org/draft/2020-12/schema",
         "allOf": [schema],
         "components": openapi()["components"],
     });
     let validator = jsonschema::draft202012::new(&root).expect("schema compiles");
-    let errors: Vec<String> = validator
+    validator
         .iter_errors(instance)
         .map(|e| format!("{} at {}", e, e.instance_path()))
-        .collect();
-    assert!(errors.is_empty(), "{what} does not match openapi.yaml:\n{}", errors.join("\n"));
+        .collect()
+}
+
+/// Checks `instance` against `schema`; panics with every violation.
+pub fn assert_valid(schema: &Value, instance: &Value, what: &str) {
+    let errors = violations(schema, instance);
+    assert!(
+        errors.is_empty(),
+        "{what} does not match openapi.yaml:\n{}",
+        errors.join("\n")
+    );
 }
 
 /// Checks a JSON answer of `method path` against the document: its status must be
@@ -163,17 +200,26 @@ pub async fn assert_documented(method: &str, path: &str, response: reqwest::Resp
     let status = response.status().as_u16();
     let route = path.split('?').next().unwrap_or(path);
     let body: Value = response.json().await.expect("JSON answer");
-    let schema = response_schema(method, route, status)
-        .unwrap_or_else(|| panic!("{method} {route} answered {status}, which openapi.yaml does not list: {body}"));
+    let schema = response_schema(method, route, status).unwrap_or_else(|| {
+        panic!("{method} {route} answered {status}, which openapi.yaml does not list: {body}")
+    });
     assert_valid(&schema, &body, &format!("{method} {route} {status}"));
     body
 }
 
 /// The error code of an error answer, after checking status and shape against the document.
-pub async fn error_code(method: &str, path: &str, response: reqwest::Response, status: u16) -> (String, Value) {
+pub async fn error_code(
+    method: &str,
+    path: &str,
+    response: reqwest::Response,
+    status: u16,
+) -> (String, Value) {
     assert_eq!(response.status().as_u16(), status, "{method} {path}");
     let body = assert_documented(method, path, response).await;
-    (body["error"]["code"].as_str().expect("code").to_string(), body)
+    (
+        body["error"]["code"].as_str().expect("code").to_string(),
+        body,
+    )
 }
 
 /// `tests/data`.
@@ -203,6 +249,8 @@ pub fn json_cloud(id: &str, kind: &str) -> Vec<u8> {
     use std::io::Read;
     let gz = data_file(&format!("objects/{id}/{kind}.json.gz"));
     let mut json = Vec::new();
-    flate2::read::GzDecoder::new(&gz[..]).read_to_end(&mut json).expect("gzip");
+    flate2::read::GzDecoder::new(&gz[..])
+        .read_to_end(&mut json)
+        .expect("gzip");
     json
 }

@@ -3,20 +3,21 @@
 use axum::Json;
 use axum::extract::State;
 
-use crate::api::{
-    Admitted, AnalyzeQuery, AnalyzeResponse, ApiError, AppState, CloudBody, CloudType,
-};
+use crate::api::{AnalyzeQuery, AnalyzeResponse, ApiError, AppState, PlanningRequest};
 
 pub async fn analyze(
     State(state): State<AppState>,
-    AnalyzeQuery(request): AnalyzeQuery,
-    CloudType(format): CloudType,
-    Admitted(admission): Admitted,
-    CloudBody(body): CloudBody,
+    request: PlanningRequest<AnalyzeQuery>,
 ) -> Result<Json<AnalyzeResponse>, ApiError> {
+    let PlanningRequest {
+        query: AnalyzeQuery(query),
+        format,
+        admission,
+        body,
+    } = request;
     let analysis = state
         .service
-        .analyze_object(admission, body, format, &request)
+        .analyze_object(admission, body, format, &query)
         .await?;
-    Ok(Json(AnalyzeResponse::new(analysis, &request)))
+    Ok(Json(AnalyzeResponse::new(analysis, &query)))
 }

@@ -3,19 +3,22 @@
 use axum::Json;
 use axum::extract::State;
 
-use crate::api::{Admitted, ApiError, AppState, CloudBody, CloudType, GraspQuery};
+use crate::api::{ApiError, AppState, GraspQuery, PlanningRequest};
 
 pub async fn grasp(
     State(state): State<AppState>,
-    GraspQuery(request): GraspQuery,
-    CloudType(format): CloudType,
-    Admitted(admission): Admitted,
-    CloudBody(body): CloudBody,
+    request: PlanningRequest<GraspQuery>,
 ) -> Result<Json<serde_json::Value>, ApiError> {
+    let PlanningRequest {
+        query: GraspQuery(query),
+        format,
+        admission,
+        body,
+    } = request;
     Ok(Json(
         state
             .service
-            .plan_grasp(admission, body, format, request)
+            .plan_grasp(admission, body, format, query)
             .await?,
     ))
 }
