@@ -254,3 +254,29 @@ pub fn json_cloud(id: &str, kind: &str) -> Vec<u8> {
         .expect("gzip");
     json
 }
+
+/// 10,000 points on a torus (the most the planner takes without reduction): real work of a
+/// few hundred milliseconds, cancellable between its stages.
+pub fn dense_torus() -> Vec<u8> {
+    let (big, small) = (0.05, 0.02);
+    let n = 100;
+    let mut points = Vec::with_capacity(n * n);
+    for i in 0..n {
+        for j in 0..n {
+            // Golden-angle offsets keep the sample irregular, as a scan is.
+            let u = (i as f64 + 0.618 * j as f64) / n as f64 * std::f64::consts::TAU;
+            let v = j as f64 / n as f64 * std::f64::consts::TAU;
+            let r = big + small * v.cos();
+            points.push(graspd::geometry::Point::new(
+                r * u.cos(),
+                r * u.sin(),
+                small * v.sin(),
+            ));
+        }
+    }
+    graspd::io::write_cloud_ply(
+        &graspd::geometry::PointCloud::new(points, None).unwrap(),
+        graspd::io::PlyEncoding::BinaryLittleEndian,
+        graspd::io::Precision::Single,
+    )
+}
