@@ -96,7 +96,7 @@ mod tests {
             },
         )
         .unwrap();
-        // 4 → 10 → 34 → 130 vertices, plus the midpoints of the long faces.
-        assert!(cloud.len() > 130);
+        // 4 → 10 → 34 → 130 vertices (no face of this one is 1.2 × longer than the mean).
+        assert!(cloud.len() >= 130);
     }
 }

@@ -18,13 +18,14 @@ use crate::geometry::{Point, PointCloud, Real, Vector};
 /// Parameters of the smoothing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SmoothOptions {
-    /// Neighbours (the point included) that tell noise from clean sampling (default 6: few
-    /// enough that they rarely reach across a thin wall).
+    /// Neighbours (the point included) that tell noise from clean sampling (default 4: few
+    /// enough that they rarely reach across a thin wall sampled on both sides).
     pub probe_neighbours: usize,
     /// The cloud is noisy when the median over points of (thickness / spread) of their
-    /// neighbourhoods, √(λ₀/λ₁) of the local covariance, exceeds this (default 0.3: clean
-    /// samples of smooth or flat surfaces stay well below 0.2, a sensor noise of 0.5 % of the
-    /// object size gives about 0.4; thin walls sampled on both sides can reach 0.5).
+    /// neighbourhoods, √(λ₀/λ₁) of the local covariance, exceeds this (default 0.2: on the
+    /// dev set, clean clouds of 2,000 points stay at or below 0.11 and of 800 points at or
+    /// below 0.21, thin walls included, while a noise of 0.5 % of the object's size gives
+    /// 0.23–0.29; denser clouds move both further apart).
     pub noise_threshold: Real,
     /// Neighbours of the plane each point of a noisy cloud is projected on (default 10, as
     /// the denoising).
@@ -34,8 +35,8 @@ pub struct SmoothOptions {
 impl Default for SmoothOptions {
     fn default() -> Self {
         Self {
-            probe_neighbours: 6,
-            noise_threshold: 0.3,
+            probe_neighbours: 4,
+            noise_threshold: 0.2,
             plane_neighbours: 10,
         }
     }
