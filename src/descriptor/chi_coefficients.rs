@@ -43,7 +43,9 @@ impl ChiCoefficients {
         if cache.len() <= order {
             cache.resize(order + 1, None);
         }
-        cache[order].get_or_insert_with(|| Arc::new(Self::compute(order))).clone()
+        cache[order]
+            .get_or_insert_with(|| Arc::new(Self::compute(order)))
+            .clone()
     }
 
     /// Computes the coefficients to `order` (Novotni & Klein eq. (8)).
@@ -65,17 +67,21 @@ impl ChiCoefficients {
                         // |x|^{2ν} = Σ_α Σ_β C(ν, α) C(ν−α, β) x^{2α} y^{2β} z^{2(ν−α−β)}.
                         for alpha in 0..=nu {
                             for beta in 0..=nu - alpha {
-                                let w_ab = w_nu * binomial.get(nu, alpha) * binomial.get(nu - alpha, beta);
+                                let w_ab =
+                                    w_nu * binomial.get(nu, alpha) * binomial.get(nu - alpha, beta);
                                 // (ix − y)^m = Σ_u C(m, u) (ix)^u (−y)^{m−u}.
                                 for u in 0..=m {
                                     let w_u = w_ab * binomial.get(m, u);
                                     // The harmonic polynomial's sum over μ (eq. (6)).
                                     for mu in 0..=(l - m) / 2 {
-                                        let w_mu = w_u * binomial.get(l, mu) * binomial.get(l - mu, m + mu)
+                                        let w_mu = w_u
+                                            * binomial.get(l, mu)
+                                            * binomial.get(l - mu, m + mu)
                                             / 4f64.powi(mu as i32);
                                         // (x² + y²)^μ = Σ_v C(μ, v) x^{2v} y^{2(μ−v)}.
                                         for v in 0..=mu {
-                                            let sign = if (m - u + mu) % 2 == 1 { -1.0 } else { 1.0 };
+                                            let sign =
+                                                if (m - u + mu) % 2 == 1 { -1.0 } else { 1.0 };
                                             let magnitude = sign * w_mu * binomial.get(mu, v);
                                             let value = match u % 4 {
                                                 0 => Complex::new(magnitude, 0.0),
@@ -97,7 +103,10 @@ impl ChiCoefficients {
                     for (index, value) in scratch.iter().enumerate() {
                         if value.re != 0.0 || value.im != 0.0 {
                             let (r, s, t) = (index / (o1 * o1), index / o1 % o1, index % o1);
-                            list.push(ChiTerm { exponents: [r as u8, s as u8, t as u8], value: *value });
+                            list.push(ChiTerm {
+                                exponents: [r as u8, s as u8, t as u8],
+                                value: *value,
+                            });
                         }
                     }
                     terms.push(list);
@@ -126,7 +135,9 @@ impl ChiCoefficients {
 /// The position of (n, l, m), m ≥ 0, in the order n, then l = n mod 2, n mod 2 + 2, ..., then m.
 pub(crate) fn nlm_index(n: usize, l: usize, m: usize) -> usize {
     // Entries before order n: Σ_{n'<n} Σ_{l'} (l'+1); before l within n: Σ_{l'<l} (l'+1).
-    let before_n: usize = (0..n).map(|n2| (n2 % 2..=n2).step_by(2).map(|l2| l2 + 1).sum::<usize>()).sum();
+    let before_n: usize = (0..n)
+        .map(|n2| (n2 % 2..=n2).step_by(2).map(|l2| l2 + 1).sum::<usize>())
+        .sum();
     let before_l: usize = (n % 2..l).step_by(2).map(|l2| l2 + 1).sum();
     before_n + before_l + m
 }
@@ -134,7 +145,9 @@ pub(crate) fn nlm_index(n: usize, l: usize, m: usize) -> usize {
 /// c_lm = √((2l+1)(l+m)!(l−m)!) / l! (Novotni & Klein eq. (5)).
 fn harmonic_normalisation(l: usize, m: usize) -> Real {
     // (l+m)!(l−m)!/(l!)² = Π_{i=1}^{m} (l+i)/(l−m+i), kept as a ratio to stay in range.
-    let ratio: Real = (1..=m).map(|i| (l + i) as Real / (l - m + i) as Real).product();
+    let ratio: Real = (1..=m)
+        .map(|i| (l + i) as Real / (l - m + i) as Real)
+        .product();
     ((2 * l + 1) as Real * ratio).sqrt()
 }
 

@@ -3,7 +3,8 @@
 //! Zernike moments to the order, F_nl.
 
 use super::{
-    DescriptorError, DescriptorOptions, GeometricMoments, UnitBall, ZernikeMoments, invariants, voxelize,
+    DescriptorError, DescriptorOptions, GeometricMoments, UnitBall, ZernikeMoments, invariants,
+    voxelize,
 };
 use crate::geometry::{MassProperties, Real, TriMesh};
 
@@ -18,7 +19,10 @@ pub struct Descriptor {
 ///
 /// Errors for invalid options, a mesh without positive volume, and a mesh too thin to fill
 /// two voxels.
-pub fn describe(mesh: &TriMesh, options: &DescriptorOptions) -> Result<Descriptor, DescriptorError> {
+pub fn describe(
+    mesh: &TriMesh,
+    options: &DescriptorOptions,
+) -> Result<Descriptor, DescriptorError> {
     options.validate()?;
     let mass = MassProperties::of(mesh).ok_or(DescriptorError::NoVolume {
         vertices: mesh.vertices.len(),
@@ -26,7 +30,11 @@ pub fn describe(mesh: &TriMesh, options: &DescriptorOptions) -> Result<Descripto
     })?;
     let center = mass.center_of_mass;
     // ρ: the largest vertex distance from the centre of mass (SPEC step 10).
-    let rho = mesh.vertices.iter().map(|v| (v - center).norm()).fold(0.0, Real::max);
+    let rho = mesh
+        .vertices
+        .iter()
+        .map(|v| (v - center).norm())
+        .fold(0.0, Real::max);
     if !(rho.is_finite() && rho > 0.0) {
         return Err(DescriptorError::NoExtent);
     }
@@ -35,5 +43,7 @@ pub fn describe(mesh: &TriMesh, options: &DescriptorOptions) -> Result<Descripto
     let ball = UnitBall::of(&grid, options.normalisation)?;
     let moments = GeometricMoments::of(&grid, &ball, options.order);
     let zernike = ZernikeMoments::from_geometric(&moments);
-    Ok(Descriptor { values: invariants(&zernike) })
+    Ok(Descriptor {
+        values: invariants(&zernike),
+    })
 }

@@ -12,7 +12,11 @@ use crate::geometry::Real;
 /// `SquaredEuclidean`) indexes. Extra trailing values of a longer descriptor count as
 /// differences from 0.
 pub fn distance(a: &Descriptor, b: &Descriptor) -> Real {
-    let (long, short) = if a.values.len() >= b.values.len() { (a, b) } else { (b, a) };
+    let (long, short) = if a.values.len() >= b.values.len() {
+        (a, b)
+    } else {
+        (b, a)
+    };
     long.values
         .iter()
         .enumerate()

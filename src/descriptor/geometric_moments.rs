@@ -46,7 +46,11 @@ impl GeometricMoments {
         // Voxel-centre coordinates about the cut-off centre in ball units, for the "beyond the
         // ball counts 0" test.
         let centres: Vec<Vec<Real>> = (0..3)
-            .map(|d| (0..n).map(|i| (grid.offset(i) + grid.center()[d] - ball.cutoff_center[d]) * scale).collect())
+            .map(|d| {
+                (0..n)
+                    .map(|i| (grid.offset(i) + grid.center()[d] - ball.cutoff_center[d]) * scale)
+                    .collect()
+            })
             .collect();
 
         let values = (0..n)

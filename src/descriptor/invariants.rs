@@ -9,10 +9,15 @@ use crate::geometry::Real;
 /// The (n, l) of each invariant, in descriptor order: n = 0..=order, then l = n mod 2, ..., n
 /// step 2 (49 pairs for order 12).
 pub fn invariant_indices(order: usize) -> Vec<(usize, usize)> {
-    (0..=order).flat_map(|n| (n % 2..=n).step_by(2).map(move |l| (n, l))).collect()
+    (0..=order)
+        .flat_map(|n| (n % 2..=n).step_by(2).map(move |l| (n, l)))
+        .collect()
 }
 
 /// F_nl for every pair of [`invariant_indices`], in that order.
 pub fn invariants(moments: &ZernikeMoments) -> Vec<Real> {
-    invariant_indices(moments.order()).into_iter().map(|(n, l)| moments.norm_squared(n, l).sqrt()).collect()
+    invariant_indices(moments.order())
+        .into_iter()
+        .map(|(n, l)| moments.norm_squared(n, l).sqrt())
+        .collect()
 }

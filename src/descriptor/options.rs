@@ -21,14 +21,18 @@ pub struct DescriptorOptions {
 
 impl Default for DescriptorOptions {
     fn default() -> Self {
-        Self { grid: 64, order: 12, normalisation: Normalisation::Reference }
+        Self {
+            grid: 64,
+            order: 12,
+            normalisation: Normalisation::Reference,
+        }
     }
 }
 
 impl DescriptorOptions {
     /// Checks the ranges documented on the fields.
     pub fn validate(&self) -> Result<(), DescriptorError> {
-        if self.grid % 2 != 0 || !(8..=512).contains(&self.grid) {
+        if !self.grid.is_multiple_of(2) || !(8..=512).contains(&self.grid) {
             return Err(DescriptorError::InvalidGrid { grid: self.grid });
         }
         if !(1..=25).contains(&self.order) {

@@ -52,7 +52,8 @@ impl UnitBall {
                 let mut sums = (0usize, Vector::zeros(), 0.0);
                 for j in 0..n {
                     for (k, _) in grid.column(i, j).iter().enumerate().filter(|(_, s)| **s) {
-                        let u = Vector::new(index_offset(i, n), index_offset(j, n), index_offset(k, n));
+                        let u =
+                            Vector::new(index_offset(i, n), index_offset(j, n), index_offset(k, n));
                         sums.0 += 1;
                         sums.1 += u;
                         sums.2 += u.norm_squared();
@@ -60,7 +61,10 @@ impl UnitBall {
                 }
                 sums
             })
-            .reduce(|| (0, Vector::zeros(), 0.0), |a, b| (a.0 + b.0, a.1 + b.1, a.2 + b.2));
+            .reduce(
+                || (0, Vector::zeros(), 0.0),
+                |a, b| (a.0 + b.0, a.1 + b.1, a.2 + b.2),
+            );
         if count < 2 {
             // One voxel has r_rms = 0: no scale to normalise by.
             return Err(DescriptorError::NoInsideVoxels { grid: n });
@@ -74,10 +78,16 @@ impl UnitBall {
         let h = grid.pitch();
         let (r_rms, cutoff_center) = match normalisation {
             // E|u − c + ½(1,1,1)|² = E|u − c|² + ¾, since E(u − c) = 0.
-            Normalisation::Reference => ((variance + 0.75).sqrt(), center + Vector::repeat(0.5 * h)),
+            Normalisation::Reference => {
+                ((variance + 0.75).sqrt(), center + Vector::repeat(0.5 * h))
+            }
             Normalisation::Centred => (variance.sqrt(), center),
         };
-        Ok(Self { center, radius: 2.0 * r_rms * h, cutoff_center })
+        Ok(Self {
+            center,
+            radius: 2.0 * r_rms * h,
+            cutoff_center,
+        })
     }
 }
 

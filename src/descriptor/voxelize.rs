@@ -125,35 +125,47 @@ pub fn voxelize(mesh: &TriMesh, center: Point, pitch: Real, size: usize) -> Voxe
     }
 
     let mut solid = vec![false; n * n * n];
-    solid.par_chunks_mut(n * n).zip(slabs.par_iter()).enumerate().for_each(|(i, (slab, tris))| {
-        let x = i as Real + 0.5;
-        let mut crossings: Vec<Vec<Real>> = vec![Vec::new(); n];
-        for tri in tris {
-            let [a, b, c] = tri.map(|v| grid[v]);
-            let Some((lo, hi)) = column_range([a[1], b[1], c[1]], n) else {
-                continue;
-            };
-            for (j, column) in crossings.iter_mut().enumerate().take(hi + 1).skip(lo) {
-                let p = Coord { x, y: j as Real + 0.5 };
-                if let Some(z) = crossing(a, b, c, p) {
-                    column.push(z);
+    solid
+        .par_chunks_mut(n * n)
+        .zip(slabs.par_iter())
+        .enumerate()
+        .for_each(|(i, (slab, tris))| {
+            let x = i as Real + 0.5;
+            let mut crossings: Vec<Vec<Real>> = vec![Vec::new(); n];
+            for tri in tris {
+                let [a, b, c] = tri.map(|v| grid[v]);
+                let Some((lo, hi)) = column_range([a[1], b[1], c[1]], n) else {
+                    continue;
+                };
+                for (j, column) in crossings.iter_mut().enumerate().take(hi + 1).skip(lo) {
+                    let p = Coord {
+                        x,
+                        y: j as Real + 0.5,
+                    };
+                    if let Some(z) = crossing(a, b, c, p) {
+                        column.push(z);
+                    }
                 }
             }
-        }
-        for (j, column) in crossings.iter_mut().enumerate() {
-            column.sort_unstable_by(Real::total_cmp);
-            let flags = &mut slab[j * n..(j + 1) * n];
-            for pair in column.chunks_exact(2) {
-                // Voxel k (centre k + ½) is inside when pair[0] ≤ k + ½ ≤ pair[1].
-                let first = (pair[0] - 0.5).ceil().max(0.0);
-                let last = (pair[1] - 0.5).floor().min(n as Real - 1.0);
-                if first <= last {
-                    flags[first as usize..=last as usize].fill(true);
+            for (j, column) in crossings.iter_mut().enumerate() {
+                column.sort_unstable_by(Real::total_cmp);
+                let flags = &mut slab[j * n..(j + 1) * n];
+                for pair in column.chunks_exact(2) {
+                    // Voxel k (centre k + ½) is inside when pair[0] ≤ k + ½ ≤ pair[1].
+                    let first = (pair[0] - 0.5).ceil().max(0.0);
+                    let last = (pair[1] - 0.5).floor().min(n as Real - 1.0);
+                    if first <= last {
+                        flags[first as usize..=last as usize].fill(true);
+                    }
                 }
             }
-        }
-    });
-    VoxelGrid { size, pitch, center, solid }
+        });
+    VoxelGrid {
+        size,
+        pitch,
+        center,
+        solid,
+    }
 }
 
 fn xy(p: &[Real; 3]) -> Coord<Real> {
@@ -249,7 +261,11 @@ mod tests {
                 let (x, y) = (0.25 * i as Real - 0.25, 0.25 * j as Real - 0.25);
                 let count = grid.column(i, j).iter().filter(|&&s| s).count();
                 let inside = (0.0..1.0).contains(&x) && (0.0..1.0).contains(&y);
-                assert_eq!(count, if inside { 5 } else { 0 }, "column ({i}, {j}) at ({x}, {y})");
+                assert_eq!(
+                    count,
+                    if inside { 5 } else { 0 },
+                    "column ({i}, {j}) at ({x}, {y})"
+                );
             }
         }
     }

@@ -29,7 +29,10 @@ impl ZernikeMoments {
                 sum * factor
             })
             .collect();
-        Self { order: moments.order(), values }
+        Self {
+            order: moments.order(),
+            values,
+        }
     }
 
     /// The largest n.
@@ -41,7 +44,7 @@ impl ZernikeMoments {
     /// function Ω_{nl(−m)} = (−1)^m conj(Ω_nlm), which is how m < 0 is answered.
     pub fn get(&self, n: usize, l: usize, m: i32) -> Option<Complex> {
         let abs_m = m.unsigned_abs() as usize;
-        if n > self.order || l > n || (n - l) % 2 != 0 || abs_m > l {
+        if n > self.order || l > n || !(n - l).is_multiple_of(2) || abs_m > l {
             return None;
         }
         let value = self.values[nlm_index(n, l, abs_m)];

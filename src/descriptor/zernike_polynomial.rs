@@ -17,15 +17,19 @@ use crate::geometry::{Real, Vector};
 /// non-negative and |m| ≤ l; `None` otherwise. Z_{nl(−m)} = (−1)^m conj(Z_nlm).
 pub fn zernike_polynomial(n: usize, l: usize, m: i32, x: &Vector) -> Option<Complex> {
     let abs_m = m.unsigned_abs() as usize;
-    if l > n || (n - l) % 2 != 0 || abs_m > l {
+    if l > n || !(n - l).is_multiple_of(2) || abs_m > l {
         return None;
     }
     let k = (n - l) / 2;
     let r2 = x.norm_squared();
-    let radial = ((2 * n + 3) as Real / 3.0).sqrt() * jacobi(k, 0.0, l as Real + 0.5, 2.0 * r2 - 1.0);
+    let radial =
+        ((2 * n + 3) as Real / 3.0).sqrt() * jacobi(k, 0.0, l as Real + 0.5, 2.0 * r2 - 1.0);
     // √(4π) Y^std_lm r^l = √((2l+1)(l−m)!/(l+m)!) · r^l P_l^m(cos θ) e^{imφ}.
     // (l−m)!/(l+m)! = 1 / Π_{i=1}^{2m} (l − m + i).
-    let ratio: Real = (1..=2 * abs_m).map(|i| (l - abs_m + i) as Real).product::<Real>().recip();
+    let ratio: Real = (1..=2 * abs_m)
+        .map(|i| (l - abs_m + i) as Real)
+        .product::<Real>()
+        .recip();
     let harmonic = solid_legendre(l, abs_m, x) * ((2 * l + 1) as Real * ratio).sqrt();
     // (−i)^m.
     let phase = match abs_m % 4 {
@@ -76,7 +80,8 @@ fn solid_legendre(l: usize, m: usize, x: &Vector) -> Complex {
     let r2 = x.norm_squared();
     for degree in m + 1..=l {
         let d = degree as Real;
-        let next = (current * ((2.0 * d - 1.0) * x.z) - previous * ((d + m as Real - 1.0) * r2)) / (d - m as Real);
+        let next = (current * ((2.0 * d - 1.0) * x.z) - previous * ((d + m as Real - 1.0) * r2))
+            / (d - m as Real);
         previous = current;
         current = next;
     }
@@ -91,17 +96,27 @@ mod tests {
     #[test]
     fn the_direct_polynomials_equal_the_chi_expansion() {
         let chi = ChiCoefficients::compute(8);
-        let points = [Vector::new(0.3, -0.2, 0.5), Vector::new(-0.7, 0.1, -0.4), Vector::new(0.05, 0.9, 0.2)];
+        let points = [
+            Vector::new(0.3, -0.2, 0.5),
+            Vector::new(-0.7, 0.1, -0.4),
+            Vector::new(0.05, 0.9, 0.2),
+        ];
         for x in &points {
             for n in 0..=8 {
                 for l in (n % 2..=n).step_by(2) {
                     for m in 0..=l {
-                        let expansion = chi.terms(n, l, m).iter().fold(Complex::new(0.0, 0.0), |s, t| {
-                            let [r, p, q] = t.exponents.map(i32::from);
-                            s + t.value * (x.x.powi(r) * x.y.powi(p) * x.z.powi(q))
-                        });
+                        let expansion =
+                            chi.terms(n, l, m)
+                                .iter()
+                                .fold(Complex::new(0.0, 0.0), |s, t| {
+                                    let [r, p, q] = t.exponents.map(i32::from);
+                                    s + t.value * (x.x.powi(r) * x.y.powi(p) * x.z.powi(q))
+                                });
                         let direct = zernike_polynomial(n, l, m as i32, x).unwrap_or_default();
-                        assert!((direct - expansion).norm() < 1e-11, "Z_{n}{l}{m}({x:?}): {direct} vs {expansion}");
+                        assert!(
+                            (direct - expansion).norm() < 1e-11,
+                            "Z_{n}{l}{m}({x:?}): {direct} vs {expansion}"
+                        );
                     }
                 }
             }
