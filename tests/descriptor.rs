@@ -9,6 +9,7 @@ use graspd::descriptor::{
     relative_distance, voxelize, zernike_polynomial,
 };
 use graspd::geometry::{MassProperties, Point, Real, TriMesh, Vector};
+use graspd::planner::{AnalyzeOptions, Cancel, analyze};
 use nalgebra::{Matrix3, Rotation3};
 use serde_json::Value;
 
@@ -462,67 +463,6 @@ fn distance_is_a_metric_on_descriptors() {
     );
 }
 
-// ---- Cloud-based checks, for when meshing (cloud → closed mesh) lands -----------------------
-//
-// The reconstruction is not on this branch. Wire these up from a test once it is, e.g.
-//     #[test] fn full_clouds_give_the_reference_descriptors_within_five_percent() {
-//         check_full_cloud_descriptors(|path| graspd::…::mesh_from_cloud(read(path)));
-//     }
-// `reconstruct` receives the path of a cloud in tests/data and returns its closed mesh.
-
-/// Issue #4: the descriptor computed from each dev object's full cloud (through the
-/// reconstructed mesh) is within 5 % of its `zernike.values`, median over the dev set.
-#[allow(dead_code)] // called once meshing lands (see above)
-fn check_full_cloud_descriptors(reconstruct: impl Fn(&std::path::Path) -> TriMesh) {
-    let mut errors = Vec::new();
-    for object in common::objects() {
-        let path = common::data_dir().join(
-            object["clouds"]["full"]["ply"]
-                .as_str()
-                .expect("full cloud"),
-        );
-        let ours = descriptor_of(&reconstruct(&path));
-        let error = relative_distance(&ours, &reference(object));
-        println!(
-            "{:<18} {:>8.3}%",
-            object["id"].as_str().unwrap_or("?"),
-            100.0 * error
-        );
-        errors.push(error);
-    }
-    let median = median(&errors);
-    println!("full clouds: median {:.3} %", 100.0 * median);
-    assert!(median <= 0.05, "median relative error {median}");
-}
-
-/// Issue #4: every rescan cloud (rotated, scaled, resampled), through its reconstructed mesh,
-/// is nearest to its own object among the dev objects' true-mesh descriptors, and on average
-/// at most half as far from it as from the nearest other object.
-#[allow(dead_code)] // called once meshing lands (see above)
-fn check_rescan_clouds_are_recognised(reconstruct: impl Fn(&std::path::Path) -> TriMesh) {
-    let library = object_descriptors(&DescriptorOptions::default());
-    let queries: Vec<(String, Descriptor)> = common::rescans()
-        .iter()
-        .map(|rescan| {
-            let path = common::data_dir().join(rescan["ply"].as_str().expect("rescan cloud"));
-            (
-                rescan["source_object"]
-                    .as_str()
-                    .expect("source")
-                    .to_string(),
-                descriptor_of(&reconstruct(&path)),
-            )
-        })
-        .collect();
-    let r = recognise(&library, &queries);
-    println!(
-        "rescan clouds: recognised {}/{}, mean d(own)/d(other) {:.3}",
-        r.hits, r.total, r.mean_ratio
-    );
-    assert_eq!(r.hits, r.total);
-    assert!(r.mean_ratio <= 0.5);
-}
-
 #[test]
 fn mass_properties_put_the_grid_on_the_centre_of_mass() {
     // The grid is centred on the solid's centre of mass, which the reference also used.
@@ -543,4 +483,72 @@ fn mass_properties_put_the_grid_on_the_centre_of_mass() {
         grid.solid_count()
     );
     assert!((grid.solid_count() as Real / n_voxels as Real - 1.0).abs() < 0.01);
+}
+
+/// The closed mesh graspd builds from a dev cloud (`tests/data/<relative>`), through the whole
+/// analysis (reduction, denoising, decimation, reconstruction).
+fn reconstructed_mesh(relative: &str) -> TriMesh {
+    let cloud = common::cloud(relative);
+    match analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()) {
+        Ok(analysis) => analysis.mesh,
+        Err(e) => panic!("{relative}: {e}"),
+    }
+}
+
+#[test]
+fn full_clouds_give_the_reference_descriptors_within_five_percent_median() {
+    let mut errors = Vec::new();
+    for object in common::objects() {
+        let id = object["id"].as_str().expect("id");
+        let relative = object["clouds"]["full"]["ply"]
+            .as_str()
+            .expect("full cloud");
+        let ours = descriptor_of(&reconstructed_mesh(relative));
+        let error = relative_distance(&ours, &reference(object));
+        println!("{id:<18} {:>8.3}%", 100.0 * error);
+        errors.push(error);
+    }
+    let (median, max) = (median(&errors), errors.iter().copied().fold(0.0, Real::max));
+    println!(
+        "full clouds: median {:.3} %, max {:.3} %",
+        100.0 * median,
+        100.0 * max
+    );
+    assert!(median <= 0.05, "median relative error {median}");
+}
+
+#[test]
+fn rescanned_clouds_are_recognised_as_their_own_object() {
+    let library = object_descriptors(&DescriptorOptions::default());
+    let queries: Vec<(String, Descriptor)> = common::rescans()
+        .iter()
+        .map(|rescan| {
+            let source = rescan["source_object"].as_str().expect("source_object");
+            let relative = rescan["ply"].as_str().expect("rescan cloud");
+            (
+                source.to_string(),
+                descriptor_of(&reconstructed_mesh(relative)),
+            )
+        })
+        .collect();
+    let r = recognise(&library, &queries);
+    println!(
+        "rescan clouds: recognised {}/{} ({:.1} %), mean d(own)/d(nearest other) {:.3}, \
+         mean d(own) {:.5}, mean d(other) {:.5}",
+        r.hits,
+        r.total,
+        100.0 * r.hits as Real / r.total as Real,
+        r.mean_ratio,
+        r.mean_own,
+        r.mean_other
+    );
+    assert_eq!(
+        r.hits, r.total,
+        "every rescan cloud is nearest to its own object"
+    );
+    assert!(
+        r.mean_ratio <= 0.5,
+        "own/other distance ratio {}",
+        r.mean_ratio
+    );
 }
