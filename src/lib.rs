@@ -6,10 +6,12 @@
 //! - [`io`]: reading clouds (JSON, PLY, PCD, XYZ) and reading and writing meshes;
 //! - [`cloud`]: preprocessing: reduction, denoising, decimation, interpolation (paper II-A, II-B);
 //! - [`reconstruct`]: the closed mesh through the points (paper II-C);
+//! - [`descriptor`]: the 3-D Zernike shape descriptor (paper V-C);
 //! - [`planner`]: runs the stages in order for each case of the paper's Table I.
 
 pub mod cli;
 pub mod cloud;
+pub mod descriptor;
 pub mod geometry;
 pub mod io;
 pub mod planner;
