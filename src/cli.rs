@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use serde_json::{Value, json};
 
+use crate::descriptor::DescriptorOptions;
 use crate::io::{CloudFormat, MeshFormat, read_cloud_file, write_mesh};
 use crate::planner::{AnalyzeOptions, Cancel, analyze};
 
@@ -86,6 +87,10 @@ fn run_analyze(args: AnalyzeArgs) -> Result<Value, String> {
     let cloud = read_cloud_file(&args.file, args.format).map_err(|e| e.to_string())?;
     let options = AnalyzeOptions {
         seed: args.seed,
+        descriptor: args
+            .include
+            .contains(&Include::Descriptor)
+            .then(DescriptorOptions::default),
         ..AnalyzeOptions::default()
     };
     let analysis = analyze(&cloud, &options, &Cancel::new())
@@ -96,6 +101,9 @@ fn run_analyze(args: AnalyzeArgs) -> Result<Value, String> {
     }
     let mut output = serde_json::to_value(&analysis.object).map_err(|e| e.to_string())?;
     output["timings_ms"] = serde_json::to_value(&analysis.timings).map_err(|e| e.to_string())?;
+    if let Some(descriptor) = &analysis.descriptor {
+        output["descriptor"] = json!(descriptor.values);
+    }
     if args.include.contains(&Include::Mesh) {
         let vertices: Vec<[f64; 3]> = analysis
             .mesh

@@ -37,37 +37,35 @@ impl PointCloud {
         raw_points: Vec<Point>,
         raw_normals: Option<Vec<Vector>>,
     ) -> Result<Self, CloudError> {
-        if let Some(normals) = &raw_normals {
-            if normals.len() != raw_points.len() {
-                return Err(CloudError::NormalCountMismatch {
-                    points: raw_points.len(),
-                    normals: normals.len(),
-                });
-            }
+        if let Some(normals) = &raw_normals
+            && normals.len() != raw_points.len()
+        {
+            return Err(CloudError::NormalCountMismatch {
+                points: raw_points.len(),
+                normals: normals.len(),
+            });
         }
         let finite = |p: &Point| p.iter().all(|c| c.is_finite());
-        let dropped_non_finite = raw_points.iter().filter(|p| !finite(p)).count();
-        let (points, normals) = match raw_normals {
-            None => (
-                raw_points.into_iter().filter(finite).collect::<Vec<_>>(),
-                None,
-            ),
-            Some(normals) => {
-                let (points, normals): (Vec<Point>, Vec<Vector>) = raw_points
-                    .into_iter()
-                    .zip(normals)
-                    .filter(|(p, _)| finite(p))
-                    .unzip();
-                let normals: Option<Vec<Vector>> = normals
-                    .into_iter()
-                    .map(|n| {
-                        let len = n.norm();
-                        (len.is_finite() && len > 1e-12).then(|| n / len)
-                    })
-                    .collect();
-                (points, normals)
+        let raw_len = raw_points.len();
+        // One pass: keep the finite points and, while every normal is usable, their normals.
+        let mut points = Vec::with_capacity(raw_points.len());
+        let mut normals = raw_normals.as_ref().map(|n| Vec::with_capacity(n.len()));
+        for (i, p) in raw_points.into_iter().enumerate() {
+            if !finite(&p) {
+                continue;
             }
-        };
+            points.push(p);
+            if let (Some(kept), Some(raw)) = (normals.as_mut(), raw_normals.as_ref()) {
+                let n = raw[i];
+                let len = n.norm();
+                if len.is_finite() && len > 1e-12 {
+                    kept.push(n / len);
+                } else {
+                    normals = None;
+                }
+            }
+        }
+        let dropped_non_finite = raw_len - points.len();
         if points.is_empty() {
             return Err(CloudError::Empty {
                 dropped: dropped_non_finite,

@@ -7,8 +7,11 @@ use crate::cloud::{
     DecimateOptions, DenoiseOptions, InterpolateOptions, SmoothOptions, decimate, denoise,
     interpolate, long_face_vertices, random_reduction, smooth,
 };
+use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{MassProperties, PointCloud, Real, TriMesh, convex_hull};
-use crate::reconstruct::{ReconstructOptions, Reconstruction, confidence, reconstruct};
+use crate::reconstruct::{
+    ReconstructError, ReconstructOptions, Reconstruction, confidence, reconstruct,
+};
 
 /// Parameters of the analysis; every default is the paper's.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,6 +27,8 @@ pub struct AnalyzeOptions {
     pub decimate: DecimateOptions,
     pub interpolate: InterpolateOptions,
     pub reconstruct: ReconstructOptions,
+    /// Compute the shape descriptor with these options (default: not computed).
+    pub descriptor: Option<DescriptorOptions>,
 }
 
 impl Default for AnalyzeOptions {
@@ -37,6 +42,7 @@ impl Default for AnalyzeOptions {
             decimate: DecimateOptions::default(),
             interpolate: InterpolateOptions::default(),
             reconstruct: ReconstructOptions::default(),
+            descriptor: None,
         }
     }
 }
@@ -72,6 +78,8 @@ pub struct Analysis {
     pub object: ObjectReport,
     pub mesh: TriMesh,
     pub mass: MassProperties,
+    /// The 3-D Zernike descriptor, when the options asked for it.
+    pub descriptor: Option<Descriptor>,
     pub timings: Timings,
 }
 
@@ -162,9 +170,7 @@ pub fn analyze(
     cancel.check()?;
 
     let mass = timings.time("measure", || MassProperties::of(&mesh));
-    let mass = mass.ok_or(PlanError::Mesh(
-        crate::reconstruct::ReconstructError::NoSurface,
-    ))?;
+    let mass = mass.ok_or(PlanError::Mesh(ReconstructError::NoSurface))?;
     // Paper II-D: the hull of the cloud, every cleaned point rather than the decimated ones,
     // so that extremities the decimation thinned still count; but in a noisy cloud the
     // extreme points are the noise, and the mesh's own hull is the better measure.
@@ -189,10 +195,20 @@ pub fn analyze(
         points_in,
         points_used: samples.len(),
     };
+    cancel.check()?;
+    let descriptor = match &options.descriptor {
+        Some(descriptor_options) => Some(
+            timings
+                .time("descriptor", || describe(&mesh, descriptor_options))
+                .map_err(|_| PlanError::Mesh(ReconstructError::NoSurface))?,
+        ),
+        None => None,
+    };
     Ok(Analysis {
         object,
         mesh,
         mass,
+        descriptor,
         timings,
     })
 }

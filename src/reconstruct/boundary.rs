@@ -13,8 +13,7 @@ pub fn boundary_mesh(delaunay: &Delaunay3, labels: &[Label]) -> (TriMesh, Vec<u3
         if labels[t].side != Side::Inside {
             continue;
         }
-        for i in 0..4 {
-            let n = tet.neighbors[i];
+        for (i, &n) in tet.neighbors.iter().enumerate() {
             if n != NO_TET && labels[n as usize].side == Side::Inside {
                 continue;
             }

@@ -176,15 +176,14 @@ pub fn label(
         }
         let start = pole_of.partition_point(|&(p, _)| p < tet);
         for &(_, partner) in pole_of[start..].iter().take_while(|&&(p, _)| p == tet) {
-            if side[partner as usize].is_none() {
-                if let Some(priority) =
+            if side[partner as usize].is_none()
+                && let Some(priority) =
                     evidence(partner as usize, other, 1.0, &mut inside, &mut outside)
-                {
-                    heap.push(Entry {
-                        priority,
-                        tet: partner,
-                    });
-                }
+            {
+                heap.push(Entry {
+                    priority,
+                    tet: partner,
+                });
             }
         }
     }
