@@ -260,41 +260,6 @@ fn rescans_scale_the_volume_by_the_cube_and_follow_the_rotation() {
     );
 }
 
-/// `n` points uniform on the surface of `mesh` (area-weighted), with the face normals.
-fn sample_surface(
-    mesh: &graspd::geometry::TriMesh,
-    n: usize,
-    seed: u64,
-) -> graspd::geometry::PointCloud {
-    use rand::{Rng, SeedableRng};
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-    let areas: Vec<f64> = (0..mesh.faces.len())
-        .map(|f| mesh.face_normal_scaled(f).norm())
-        .collect();
-    let total: f64 = areas.iter().sum();
-    let mut cumulative = Vec::with_capacity(areas.len());
-    let mut sum = 0.0;
-    for a in &areas {
-        sum += a / total;
-        cumulative.push(sum);
-    }
-    let (mut points, mut normals) = (Vec::new(), Vec::new());
-    for _ in 0..n {
-        let r: f64 = rng.random();
-        let f = cumulative
-            .partition_point(|&c| c < r)
-            .min(mesh.faces.len() - 1);
-        let [a, b, c] = mesh.triangle(f);
-        let (mut u, mut v): (f64, f64) = (rng.random(), rng.random());
-        if u + v > 1.0 {
-            (u, v) = (1.0 - u, 1.0 - v);
-        }
-        points.push(a + (b - a) * u + (c - a) * v);
-        normals.push(mesh.face_normal(f));
-    }
-    graspd::geometry::PointCloud::new(points, Some(normals)).unwrap()
-}
-
 #[test]
 fn dense_clouds_have_the_true_hull() {
     // The holdout's full clouds have 10,000 points: at that density the hull of the cleaned
@@ -311,7 +276,7 @@ fn dense_clouds_have_the_true_hull() {
         "random_159",
     ] {
         let truth = common::object(id);
-        let cloud = sample_surface(&common::true_mesh(id), 10_000, 1);
+        let cloud = graspd::geometry::surface_sample(&common::true_mesh(id), 10_000, 1).unwrap();
         let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
         let row = Row::new(id, &analysis, truth);
         eprintln!(

@@ -23,7 +23,15 @@ pub fn convex_hull(points: &[Point]) -> Result<TriMesh, HullError> {
         vertices.iter().map(|v| Point::new(v.x, v.y, v.z)).collect(),
         faces,
     );
-    if mesh.faces.len() < 4 {
+    // A flat input gives a degenerate, two-sided "hull" of no volume.
+    let volume: f64 = (0..mesh.faces.len())
+        .map(|f| {
+            let [a, b, c] = mesh.triangle(f);
+            a.coords.dot(&b.coords.cross(&c.coords)) / 6.0
+        })
+        .sum();
+    let diagonal = mesh.bounding_box_diagonal();
+    if mesh.faces.len() < 4 || !(volume > 1e-9 * diagonal.powi(3)) {
         return Err(HullError::Flat);
     }
     Ok(mesh)

@@ -7,12 +7,14 @@ mod convex_hull;
 mod delaunay3;
 mod mass_properties;
 mod point_cloud;
+mod surface_sample;
 mod tri_mesh;
 
 pub use convex_hull::{HullError, convex_hull};
 pub use delaunay3::{Delaunay3, DelaunayError, NO_TET, Tet};
 pub use mass_properties::{MassProperties, principal_axes};
 pub use point_cloud::{CloudError, PointCloud, bounding_box};
+pub use surface_sample::surface_sample;
 pub use tri_mesh::{MeshTopology, TriMesh};
 
 /// The scalar type of all geometry in graspd.

@@ -1,0 +1,49 @@
+//! Issue 2's benchmarks: `analyze` of a 10,000-point cloud end to end (≤ 100 ms median; the
+//! paper needed about 4.3 s for these stages), and meshing 2,000 points (≤ 30 ms), with the
+//! Delaunay tetrahedralization alone. Run with `cargo bench --bench analyze`.
+//!
+//! The clouds are drawn uniformly from the dev duck's and the dev mug's true meshes
+//! (`tests/data/objects/*/mesh.ply`), with normals, as the holdout's 10,000-point clouds are.
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use graspd::geometry::{Delaunay3, PointCloud, surface_sample};
+use graspd::planner::{AnalyzeOptions, Cancel, analyze};
+use graspd::reconstruct::{ReconstructOptions, reconstruct};
+
+fn benches(c: &mut Criterion) {
+    let mut group = c.benchmark_group("analyze");
+    group.sample_size(30);
+    for id in ["duck", "mug"] {
+        let mesh = common::true_mesh(id);
+        let dense = surface_sample(&mesh, 10_000, 1).expect("a mesh with area");
+        group.bench_function(format!("analyze {id}, 10000 points"), |b| {
+            b.iter(|| {
+                analyze(
+                    black_box(&dense),
+                    &AnalyzeOptions::default(),
+                    &Cancel::new(),
+                )
+            })
+        });
+        let cloud = common::cloud(&format!("objects/{id}/full.ply"));
+        group.bench_function(format!("mesh {id}, 2000 points"), |b| {
+            b.iter(|| reconstruct(black_box(&cloud), &ReconstructOptions::default()))
+        });
+        let bare = PointCloud::new(cloud.points().to_vec(), None).expect("a cloud");
+        group.bench_function(format!("mesh {id}, 2000 points without normals"), |b| {
+            b.iter(|| reconstruct(black_box(&bare), &ReconstructOptions::default()))
+        });
+        group.bench_function(format!("delaunay {id}, 2000 points"), |b| {
+            b.iter(|| Delaunay3::new(black_box(cloud.points())))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(analyze_benches, benches);
+criterion_main!(analyze_benches);

@@ -1,0 +1,113 @@
+//! Issue 2: degenerate clouds get a typed error or a valid answer, never a panic.
+
+use graspd::geometry::{Point, PointCloud};
+use graspd::planner::{AnalyzeOptions, Cancel, PlanError, analyze};
+use proptest::prelude::*;
+
+fn cloud(points: Vec<Point>) -> PointCloud {
+    PointCloud::new(points, None).unwrap()
+}
+
+fn analyze_points(points: Vec<Point>) -> Result<graspd::planner::Analysis, PlanError> {
+    analyze(&cloud(points), &AnalyzeOptions::default(), &Cancel::new())
+}
+
+/// `n` points on a sphere of radius `r` (a Fibonacci lattice).
+fn sphere(n: usize, r: f64) -> Vec<Point> {
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    (0..n)
+        .map(|i| {
+            let z = 1.0 - 2.0 * (i as f64 + 0.5) / n as f64;
+            let s = (1.0 - z * z).sqrt();
+            let phi = golden * i as f64;
+            Point::new(r * s * phi.cos(), r * s * phi.sin(), r * z)
+        })
+        .collect()
+}
+
+#[test]
+fn one_and_three_points_are_too_few() {
+    for n in [1, 3] {
+        let points = sphere(n, 0.05);
+        assert!(matches!(
+            analyze_points(points),
+            Err(PlanError::TooFewPoints { .. })
+        ));
+    }
+}
+
+#[test]
+fn collinear_points_and_flat_sheets_are_coplanar() {
+    let line: Vec<Point> = (0..100)
+        .map(|i| Point::new(i as f64 * 1e-3, 2.0 * i as f64 * 1e-3, 0.5))
+        .collect();
+    assert_eq!(analyze_points(line).unwrap_err(), PlanError::Coplanar);
+    let sheet: Vec<Point> = (0..900)
+        .map(|i| Point::new((i % 30) as f64 * 1e-3, (i / 30) as f64 * 1e-3, 0.1))
+        .collect();
+    assert_eq!(analyze_points(sheet).unwrap_err().code(), "coplanar_points");
+}
+
+#[test]
+fn all_duplicates_enclose_no_volume() {
+    let same = vec![Point::new(0.1, 0.2, 0.3); 500];
+    assert_eq!(analyze_points(same).unwrap_err(), PlanError::Coplanar);
+}
+
+#[test]
+fn an_all_nan_cloud_is_refused_at_the_edge() {
+    let nan = vec![Point::new(f64::NAN, 0.0, 0.0); 50];
+    assert!(PointCloud::new(nan, None).is_err());
+}
+
+#[test]
+fn two_million_points_are_reduced_and_analysed() {
+    let points = sphere(2_000_000, 0.05);
+    let analysis = analyze_points(points).unwrap();
+    assert_eq!(analysis.object.points_in, 2_000_000);
+    assert!(analysis.mesh.topology().is_closed_manifold());
+    let truth = 4.0 / 3.0 * std::f64::consts::PI * 0.05f64.powi(3);
+    assert!(
+        (analysis.object.volume / truth - 1.0).abs() < 0.03,
+        "{}",
+        analysis.object.volume / truth
+    );
+}
+
+#[test]
+fn a_cancelled_analysis_stops_with_cancelled() {
+    let cancel = Cancel::new();
+    cancel.cancel();
+    let result = analyze(
+        &cloud(sphere(2000, 0.05)),
+        &AnalyzeOptions::default(),
+        &cancel,
+    );
+    assert_eq!(result.unwrap_err(), PlanError::Cancelled);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// Random clouds, including flat, tiny, huge-coordinate and duplicate-ridden ones.
+    #[test]
+    fn random_clouds_never_panic(
+        raw in prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0), 1..300),
+        scale in prop::sample::select(vec![1e-6, 1e-3, 1.0, 1e3]),
+        flatten in any::<bool>(),
+        duplicate in any::<bool>(),
+    ) {
+        let mut points: Vec<Point> = raw
+            .iter()
+            .map(|&(x, y, z)| Point::new(x * scale, y * scale, if flatten { 0.0 } else { z * scale }))
+            .collect();
+        if duplicate {
+            let copy = points.clone();
+            points.extend(copy);
+        }
+        if let Ok(analysis) = analyze_points(points) {
+            prop_assert!(analysis.object.volume > 0.0);
+            prop_assert!(analysis.mesh.topology().is_closed_manifold());
+        }
+    }
+}
