@@ -184,7 +184,6 @@ async fn bad_clouds_get_their_4xx_and_code() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-#[ignore = "planner gap: an exactly planar cloud passes the hull check and fails later as no_surface"]
 async fn coplanar_points_get_422_coplanar_points() {
     let server = TestServer::start(|_| {}).await;
     let grid: Vec<Point> = (0..400)

@@ -180,13 +180,14 @@ async fn every_documented_route_is_served_and_its_answers_validate() {
     );
 
     let cloud = data_file("objects/mug/full.ply");
-    let path = "/v1/analyze?include=mesh,parts&seed=3";
+    let path = "/v1/analyze?include=mesh,parts,descriptor&seed=3";
     let response = server.post(path, "application/x-ply", cloud.clone()).await;
     assert_eq!(response.status(), 200);
     let answer = assert_documented("POST", "/v1/analyze", response).await;
     let faces = answer["mesh"]["faces"].as_array().unwrap().len();
     assert!(faces > 100);
     assert_eq!(answer["part_of_face"].as_array().unwrap().len(), faces);
+    assert_eq!(answer["descriptor"].as_array().unwrap().len(), 49);
 
     // Until the grasp planner lands, /v1/grasp answers with its documented 501.
     let response = server

@@ -4,6 +4,7 @@
 use serde::Serialize;
 
 use super::MeshJson;
+use crate::geometry::Real;
 use crate::planner::{Analysis, ObjectReport, Timings};
 use crate::service::AnalyzeRequest;
 
@@ -18,6 +19,9 @@ pub struct AnalyzeResponse {
     /// The part of every face; all 0 while the object is one part.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub part_of_face: Option<Vec<u32>>,
+    /// The 49 Zernike norms.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub descriptor: Option<Vec<Real>>,
 }
 
 impl AnalyzeResponse {
@@ -28,6 +32,7 @@ impl AnalyzeResponse {
             part_of_face: request
                 .include_parts
                 .then(|| vec![0; analysis.mesh.faces.len()]),
+            descriptor: analysis.descriptor.map(|d| d.values),
             object: analysis.object,
             timings_ms: analysis.timings,
         }

@@ -1,6 +1,7 @@
 //! Use case of `POST /v1/analyze`: a cloud's bytes in, the object's analysis out; nothing
 //! stored.
 
+use crate::descriptor::DescriptorOptions;
 use crate::io::{CloudFormat, read_cloud};
 use crate::planner::{Analysis, AnalyzeOptions, Cancel, analyze};
 
@@ -31,6 +32,7 @@ impl Service {
     ) -> Result<Analysis, ServiceError> {
         let options = AnalyzeOptions {
             seed: request.seed,
+            descriptor: request.include_descriptor.then(DescriptorOptions::default),
             ..AnalyzeOptions::default()
         };
         let job = move |cancel: &Cancel| -> Result<Analysis, ServiceError> {
