@@ -13,7 +13,8 @@ mod state;
 use axum::Router;
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request};
 use axum::middleware;
-use tower_http::trace::TraceLayer;
+use tower_http::trace::{DefaultOnResponse, TraceLayer};
+use tracing::Level;
 
 pub use analyze_response::AnalyzeResponse;
 pub use cloud_body::{PlanningQuery, PlanningRequest};
@@ -26,7 +27,9 @@ pub use state::AppState;
 
 /// The router of every route, with request metrics and a tracing span per request.
 pub fn router(state: AppState) -> Router {
-    let trace = TraceLayer::new_for_http().make_span_with(|request: &Request| {
+    let trace = TraceLayer::new_for_http()
+        .on_response(DefaultOnResponse::new().level(Level::INFO))
+        .make_span_with(|request: &Request| {
         let route = request.extensions().get::<MatchedPath>().map(MatchedPath::as_str);
         tracing::info_span!("request", method = %request.method(), path = request.uri().path(), route)
     });

@@ -61,9 +61,8 @@ impl Service {
         admission: Admission,
         body: bytes::Bytes,
         format: CloudFormat,
-        request: GraspRequest,
+        _request: GraspRequest,
     ) -> Result<serde_json::Value, ServiceError> {
-        drop(request);
         admission.run(move |_| read_cloud(&body, format)).await??;
         Err(ServiceError::NotImplemented("grasp planning"))
     }

@@ -1,0 +1,34 @@
+# graspd: multi-stage build. Every command here is one the README's path runs too
+# (`cargo build --release --locked`, then the binary), so that path checks this file.
+
+# ---- build ----
+FROM rust:1.95-slim-bookworm AS build
+WORKDIR /src
+# SQLite and the other C parts are compiled from source by their crates: a C compiler is all
+# they need, and the rust slim images ship gcc and libc6-dev.
+COPY Cargo.toml Cargo.lock ./
+COPY src ./src
+COPY migrations ./migrations
+COPY openapi.yaml ./
+# Cargo.toml names the benches: cargo wants their files to exist, even unbuilt.
+COPY benches ./benches
+RUN cargo build --release --locked --bin graspd
+
+# ---- run ----
+FROM debian:bookworm-slim
+RUN useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin graspd \
+    && mkdir -p /data && chown graspd:graspd /data
+COPY --from=build /src/target/release/graspd /usr/local/bin/graspd
+USER graspd
+WORKDIR /data
+VOLUME /data
+ENV GRASPD_LISTEN=0.0.0.0:8080 \
+    GRASPD_DB=/data/graspd.db \
+    GRASPD_LOG_FORMAT=json
+EXPOSE 8080
+# The binary checks itself: no curl in the image.
+HEALTHCHECK --interval=15s --timeout=3s --start-period=10s --retries=3 \
+    CMD ["graspd", "healthcheck"]
+STOPSIGNAL SIGTERM
+ENTRYPOINT ["graspd"]
+CMD ["serve"]

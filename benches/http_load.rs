@@ -1,0 +1,146 @@
+//! Load benchmark of the HTTP service: the real server on 127.0.0.1:0 (temporary database),
+//! concurrent clients POSTing the dev `full` clouds in turn, requests/s and latency
+//! percentiles per route.
+//!
+//! `cargo bench --bench http_load` (release build). Bounded: `GRASPD_LOAD_REQUESTS`
+//! requests per route (default 240) from `GRASPD_LOAD_CLIENTS` clients (default 4), against
+//! `GRASPD_LOAD_WORKERS` workers (default 2) with a queue that holds every client, so that
+//! no request is refused and the figures are the server's throughput. Client and server
+//! share the machine's cores.
+
+use std::net::SocketAddr;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+use graspd::app::{Application, ServeConfig};
+
+fn env_or(name: &str, default: usize) -> usize {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+fn dev_clouds() -> Vec<Vec<u8>> {
+    let objects = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/objects");
+    let mut ids: Vec<_> = std::fs::read_dir(&objects)
+        .expect("tests/data/objects")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .collect();
+    ids.sort();
+    ids.iter()
+        .map(|dir| std::fs::read(dir.join("full.ply")).expect("full.ply"))
+        .collect()
+}
+
+struct Outcome {
+    latencies: Vec<Duration>,
+    statuses: std::collections::BTreeMap<u16, usize>,
+    elapsed: Duration,
+}
+
+async fn load(
+    address: SocketAddr,
+    path: &str,
+    clouds: Arc<Vec<Vec<u8>>>,
+    requests: usize,
+    clients: usize,
+) -> Outcome {
+    let client = reqwest::Client::builder()
+        .timeout(Duration::from_secs(120))
+        .build()
+        .expect("client");
+    let next = Arc::new(AtomicUsize::new(0));
+    let url = format!("http://{address}{path}");
+    let started = Instant::now();
+    let tasks: Vec<_> = (0..clients)
+        .map(|_| {
+            let (client, next, clouds, url) =
+                (client.clone(), next.clone(), clouds.clone(), url.clone());
+            tokio::spawn(async move {
+                let mut seen = Vec::new();
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    if i >= requests {
+                        return seen;
+                    }
+                    let body = clouds[i % clouds.len()].clone();
+                    let sent = Instant::now();
+                    let response = client
+                        .post(&url)
+                        .header("content-type", "application/x-ply")
+                        .body(body)
+                        .send()
+                        .await
+                        .expect("answered");
+                    let status = response.status().as_u16();
+                    let _ = response.bytes().await;
+                    seen.push((sent.elapsed(), status));
+                }
+            })
+        })
+        .collect();
+    let mut latencies = Vec::new();
+    let mut statuses = std::collections::BTreeMap::new();
+    for task in tasks {
+        for (latency, status) in task.await.expect("client") {
+            latencies.push(latency);
+            *statuses.entry(status).or_insert(0) += 1;
+        }
+    }
+    latencies.sort();
+    Outcome {
+        latencies,
+        statuses,
+        elapsed: started.elapsed(),
+    }
+}
+
+fn percentile(sorted: &[Duration], p: f64) -> Duration {
+    let rank = ((p / 100.0) * sorted.len() as f64).ceil() as usize;
+    sorted[rank.clamp(1, sorted.len()) - 1]
+}
+
+fn main() {
+    // `cargo bench` passes `--bench`; a filter argument selects nothing here.
+    let requests = env_or("GRASPD_LOAD_REQUESTS", 240);
+    let clients = env_or("GRASPD_LOAD_CLIENTS", 4);
+    let workers = env_or("GRASPD_LOAD_WORKERS", 2);
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .expect("runtime");
+    runtime.block_on(async {
+        let dir = tempfile::tempdir().expect("temporary directory");
+        let mut config = ServeConfig::new(SocketAddr::from(([127, 0, 0, 1], 0)), dir.path().join("graspd.db"));
+        config.workers = workers;
+        config.queue = clients;
+        let app = Application::build(config).await.expect("server starts");
+        let address = app.address();
+        let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
+        let server = tokio::spawn(app.run_until(async {
+            let _ = stopped.await;
+        }));
+        let clouds = Arc::new(dev_clouds());
+        println!(
+            "graspd load: {requests} requests per route, {clients} clients, {workers} workers, {} dev full clouds (2,000 points, ASCII PLY) in turn",
+            clouds.len()
+        );
+        println!("{:<14} {:>9} {:>10} {:>10} {:>10}  statuses", "route", "req/s", "p50 ms", "p99 ms", "max ms");
+        for path in ["/v1/analyze", "/v1/grasp"] {
+            let outcome = load(address, path, clouds.clone(), requests, clients).await;
+            let ms = |d: Duration| d.as_secs_f64() * 1e3;
+            println!(
+                "{path:<14} {:>9.1} {:>10.1} {:>10.1} {:>10.1}  {:?}",
+                outcome.latencies.len() as f64 / outcome.elapsed.as_secs_f64(),
+                ms(percentile(&outcome.latencies, 50.0)),
+                ms(percentile(&outcome.latencies, 99.0)),
+                ms(*outcome.latencies.last().expect("requests")),
+                outcome.statuses,
+            );
+        }
+        let _ = stop.send(());
+        server.await.expect("server task").expect("server ran");
+    });
+}
