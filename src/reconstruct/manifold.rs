@@ -14,7 +14,6 @@
 
 use std::collections::VecDeque;
 
-use super::circumspheres::Ball;
 use super::labelling::{Label, Side};
 use crate::geometry::{Delaunay3, NO_TET};
 
@@ -27,12 +26,7 @@ const MAX_ROUNDS: usize = 64;
 
 /// Relabels `labels` in place until the inside is one face-connected solid with a manifold
 /// boundary. `is_sample` tells the cloud's points from the shield's.
-pub fn make_manifold(
-    delaunay: &Delaunay3,
-    labels: &mut [Label],
-    _balls: &[Ball],
-    is_sample: impl Fn(u32) -> bool,
-) {
+pub fn make_manifold(delaunay: &Delaunay3, labels: &mut [Label], is_sample: impl Fn(u32) -> bool) {
     let n_points = delaunay.points.len();
     // Vertex → incident tetrahedra, as compressed rows.
     let mut start = vec![0u32; n_points + 1];
@@ -58,21 +52,31 @@ pub fn make_manifold(
     let fill_budget = MAX_FILLS_PER_VERTEX * n_points;
     // Mixed repairs for a few rounds, then carving only (which can only shrink the inside,
     // so it ends), without refilling bubbles.
+    // The first round checks every sample; later ones only the vertices of the tetrahedra
+    // that the component filter flipped, since every repair re-checks its own neighbourhood.
+    let mut queue: VecDeque<u32> = (0..n_points as u32).filter(|&v| is_sample(v)).collect();
+    let mut queued = vec![false; n_points];
     for round in 0..MAX_ROUNDS {
         let carve_only = round >= MIXED_ROUNDS;
-        keep_largest_solid(delaunay, labels, !carve_only);
-        let mut queue: VecDeque<u32> = (0..n_points as u32).filter(|&v| is_sample(v)).collect();
-        let mut queued = vec![true; n_points];
-        let mut changed = false;
+        let filtered = keep_largest_solid(delaunay, labels, !carve_only);
+        if round > 0 && filtered.is_empty() {
+            break;
+        }
+        for &t in &filtered {
+            for &w in &delaunay.tets[t as usize].vertices {
+                queue.push_back(w);
+            }
+        }
+        queue.retain(|&v| is_sample(v) && !std::mem::replace(&mut queued[v as usize], true));
         let mut mark = vec![u32::MAX; delaunay.tets.len()];
         let mut stamp = 0u32;
         while let Some(v) = queue.pop_front() {
             queued[v as usize] = false;
             let tets = star_of(v);
             stamp += 1;
-            let inside = groups(delaunay, labels, tets, Side::Inside, &mut mark, stamp);
+            let inside = groups(delaunay, labels, v, tets, Side::Inside, &mut mark, stamp);
             stamp += 1;
-            let outside = groups(delaunay, labels, tets, Side::Outside, &mut mark, stamp);
+            let outside = groups(delaunay, labels, v, tets, Side::Outside, &mut mark, stamp);
             if inside.len() <= 1 && outside.len() <= 1 {
                 continue;
             }
@@ -138,18 +142,15 @@ pub fn make_manifold(
                     }
                 }
             }
-            changed |= !flipped.is_empty();
-        }
-        if !changed {
-            break;
         }
     }
 }
 
-/// The face-connected groups of the tetrahedra in `tets` (one vertex's star) on `side`.
+/// The face-connected groups of the tetrahedra in `tets` (the star of `vertex`) on `side`.
 fn groups(
     delaunay: &Delaunay3,
     labels: &[Label],
+    vertex: u32,
     tets: &[u32],
     side: Side,
     mark: &mut [u32],
@@ -166,12 +167,14 @@ fn groups(
         while next < group.len() {
             let u = group[next];
             next += 1;
-            for n in delaunay.tets[u as usize].neighbors {
-                // A face-neighbour that also contains the vertex is in the same star.
+            let tet = &delaunay.tets[u as usize];
+            for (&n, &opposite) in tet.neighbors.iter().zip(&tet.vertices) {
+                // The neighbour across a face through the vertex (any face but the one
+                // opposite it) is in the same star.
                 if n != NO_TET
+                    && opposite != vertex
                     && mark[n as usize] != stamp
                     && labels[n as usize].side == side
-                    && tets.contains(&n)
                 {
                     mark[n as usize] = stamp;
                     group.push(n);
@@ -185,8 +188,10 @@ fn groups(
 
 /// Keeps only the largest face-connected inside component (by volume), and, with
 /// `fill_bubbles`, fills outside cavities that the shield cannot reach (bubbles in the solid).
-fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label], fill_bubbles: bool) {
+/// Returns the tetrahedra it flipped.
+fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label], fill_bubbles: bool) -> Vec<u32> {
     let n = delaunay.tets.len();
+    let mut flipped = Vec::new();
     let components = components(delaunay, labels, Side::Inside);
     let volume = |group: &Vec<u32>| -> f64 {
         group
@@ -205,11 +210,12 @@ fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label], fill_bubbles: 
                 for &t in group {
                     labels[t as usize].side = Side::Outside;
                 }
+                flipped.extend_from_slice(group);
             }
         }
     }
     if !fill_bubbles {
-        return;
+        return flipped;
     }
     // Outside tetrahedra reached from the fixed ones through outside faces.
     let mut reached = vec![false; n];
@@ -230,8 +236,10 @@ fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label], fill_bubbles: 
     for t in 0..n {
         if labels[t].side == Side::Outside && !reached[t] {
             labels[t].side = Side::Inside;
+            flipped.push(t as u32);
         }
     }
+    flipped
 }
 
 /// The face-connected components of the tetrahedra on `side`.

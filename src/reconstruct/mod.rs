@@ -101,7 +101,7 @@ pub fn reconstruct(
     let poles = poles::poles(&delaunay, &spheres, n_samples);
     let is_sample = |v: u32| (v as usize) < n_samples;
     let mut labels = labelling::label(&delaunay, &spheres, &poles, n_samples, cloud.normals());
-    manifold::make_manifold(&delaunay, &mut labels, &spheres, is_sample);
+    manifold::make_manifold(&delaunay, &mut labels, is_sample);
     let (mesh, vertex_source) = boundary::boundary_mesh(&delaunay, &labels);
     if mesh.faces.is_empty() {
         return Err(ReconstructError::NoSurface);
