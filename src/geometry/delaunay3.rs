@@ -116,7 +116,10 @@ struct Builder {
     /// Cavity boundary faces: the cavity tetrahedron (a copy: its slot is reused), its id,
     /// and the local index of the face.
     boundary: Vec<(Tet, u32, usize)>,
-    edges: Vec<([u32; 2], u32, usize)>,
+    /// New faces through the inserted point, by the boundary edge they contain: lists of
+    /// (smaller end, larger end, tetrahedron, face, next entry) headed per smaller end.
+    edges: Vec<(u32, u32, u32, usize, u32)>,
+    edge_head: Vec<u32>,
     walk_state: u64,
 }
 
@@ -158,6 +161,7 @@ impl Builder {
             in_cavity: vec![false],
             boundary: Vec::new(),
             edges: Vec::new(),
+            edge_head: vec![NO_TET; input.len() + 4],
             walk_state: 0x9e37_79b9_7f4a_7c15,
         }
     }
@@ -281,8 +285,8 @@ impl Builder {
                     u.neighbors[j] = new;
                 }
             }
-            // Faces through p are opposite the other three vertices; pair them by the edge
-            // of the boundary face they contain.
+            // Faces through p are opposite the other three vertices; they are paired below by
+            // the edge of the boundary face they contain.
             for j in 0..4 {
                 if j == i {
                     continue;
@@ -296,17 +300,33 @@ impl Builder {
                     }
                 }
                 edge.sort_unstable();
-                if let Some(pos) = self.edges.iter().position(|(key, _, _)| *key == edge) {
-                    let (_, other, oj) = self.edges.swap_remove(pos);
-                    self.tets[new as usize].neighbors[j] = other;
-                    self.tets[other as usize].neighbors[oj] = new;
-                } else {
-                    self.edges.push((edge, new, j));
-                }
+                self.pair_through_edge(edge, new, j);
             }
             self.last = new;
         }
+        for &(a, _, _, _, _) in &self.edges {
+            self.edge_head[a as usize] = NO_TET;
+        }
         self.boundary = boundary;
+    }
+
+    /// Links the new tetrahedron `t`'s face `j` (through the inserted point and `edge`) with
+    /// the other new face through `edge`, or records it until that one comes: the cavity's
+    /// boundary is a triangulated sphere, so every edge is in exactly two of its faces.
+    fn pair_through_edge(&mut self, edge: [u32; 2], t: u32, j: usize) {
+        let [a, b] = edge;
+        let mut entry = self.edge_head[a as usize];
+        while entry != NO_TET {
+            let (_, other_end, u, i, next) = self.edges[entry as usize];
+            if other_end == b {
+                self.tets[t as usize].neighbors[j] = u;
+                self.tets[u as usize].neighbors[i] = t;
+                return;
+            }
+            entry = next;
+        }
+        self.edges.push((a, b, t, j, self.edge_head[a as usize]));
+        self.edge_head[a as usize] = (self.edges.len() - 1) as u32;
     }
 
     fn allocate(&mut self, tet: Tet) -> u32 {
