@@ -31,7 +31,8 @@ pub fn convex_hull(points: &[Point]) -> Result<TriMesh, HullError> {
         })
         .sum();
     let diagonal = mesh.bounding_box_diagonal();
-    if mesh.faces.len() < 4 || !(volume > 1e-9 * diagonal.powi(3)) {
+    let spans_volume = volume > 1e-9 * diagonal.powi(3); // false for NaN too
+    if mesh.faces.len() < 4 || !spans_volume {
         return Err(HullError::Flat);
     }
     Ok(mesh)

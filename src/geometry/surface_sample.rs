@@ -14,7 +14,8 @@ pub fn surface_sample(mesh: &TriMesh, n: usize, seed: u64) -> Option<PointCloud>
         total += mesh.face_normal_scaled(f).norm();
         cumulative.push(total);
     }
-    if !(total > 0.0) || n == 0 {
+    let has_area = total > 0.0; // false for NaN too
+    if !has_area || n == 0 {
         return None;
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
