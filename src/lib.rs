@@ -6,6 +6,7 @@
 //! - [`io`]: reading clouds (JSON, PLY, PCD, XYZ) and reading and writing meshes;
 //! - [`cloud`]: preprocessing: reduction, denoising, decimation, interpolation (paper II-A, II-B);
 //! - [`reconstruct`]: the closed mesh through the points (paper II-C);
+//! - [`segment`]: splitting complex objects into graspable parts (paper III);
 //! - [`descriptor`]: the 3-D Zernike shape descriptor (paper V-C);
 //! - [`planner`]: runs the stages in order for each case of the paper's Table I.
 
@@ -16,3 +17,4 @@ pub mod geometry;
 pub mod io;
 pub mod planner;
 pub mod reconstruct;
+pub mod segment;

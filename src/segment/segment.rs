@@ -1,0 +1,152 @@
+//! The segmentation of an object (paper section III): core, cut trials, refinement, closed
+//! parts.
+
+use rayon::prelude::*;
+
+use super::refine::refine;
+use super::{
+    CoreHull, Cut, FaceAdjacency, Part, SegmentOptions, Segmentation, close_part, core_vertices,
+    curvature, cut, mirror_center,
+};
+use crate::geometry::{MassProperties, Point, Real, TriMesh, convex_hull};
+
+/// Splits the closed, outward `mesh` (with mass properties `mass`) into graspable parts.
+///
+/// Objects whose convexity is at least `options.complexity_threshold` come back whole, as one
+/// part. Otherwise: the core is extracted by spherical mirroring (eqs. (6)–(7)) about the
+/// centre of mass, or about a point inside the solid when that is outside (see
+/// [`mirror_center`]); its hull is scaled by each of the trial scales about the hull's centroid and
+/// the mesh cut at each (in parallel); the cut with the least sum of part hull volumes is kept,
+/// refined (small or flat parts merged into their neighbours) and every part closed. When no
+/// trial's hull sum (or, after refinement, the parts' hull sum) is below the object's hull
+/// volume, the object is left whole.
+/// Degenerate cases (a core spanning no volume) also leave the object whole.
+pub fn segment(mesh: &TriMesh, mass: &MassProperties, options: &SegmentOptions) -> Segmentation {
+    let object_hull = hull_volume(&mesh.vertices);
+    let convexity = if object_hull > 0.0 {
+        (mass.volume / object_hull).clamp(0.0, 1.0)
+    } else {
+        1.0
+    };
+    let whole = || {
+        let faces: Vec<u32> = (0..mesh.faces.len() as u32).collect();
+        Segmentation {
+            parts: vec![make_part(mesh, faces)],
+            part_of_face: vec![0; mesh.faces.len()],
+            scale: None,
+            trials: Vec::new(),
+            convexity,
+            convexity_gain: 0.0,
+        }
+    };
+    if convexity >= options.complexity_threshold {
+        return whole();
+    }
+    let center = mirror_center(mesh, &mass.center_of_mass);
+    let Ok(core) = core_vertices(&mesh.vertices, &center) else {
+        return whole();
+    };
+    let core_points: Vec<Point> = core.iter().map(|&v| mesh.vertices[v as usize]).collect();
+    let Ok(core_hull) = CoreHull::new(&core_points) else {
+        return whole();
+    };
+    let adjacency = FaceAdjacency::new(mesh);
+    // paper III-3: the trials are independent.
+    let trials: Vec<Cut> = options
+        .trial_scales()
+        .par_iter()
+        .map(|&s| cut(mesh, &adjacency, &core_hull, s))
+        .collect();
+    let Some(best) = trials
+        .iter()
+        .min_by(|a, b| a.hull_volume_sum.total_cmp(&b.hull_volume_sum))
+    else {
+        return whole();
+    };
+    // A cut is kept only when it beats leaving the object whole (whose one hull is the
+    // object's hull); otherwise the object stays one part.
+    if best.hull_volume_sum >= object_hull {
+        return Segmentation {
+            trials: trials
+                .iter()
+                .map(|c| (c.scale, c.hull_volume_sum))
+                .collect(),
+            ..whole()
+        };
+    }
+    let groups = refine(
+        mesh,
+        &adjacency,
+        &best.part_of_face,
+        best.parts,
+        mass.volume,
+        options,
+    );
+    let mut parts: Vec<Part> = groups
+        .into_par_iter()
+        .map(|faces| make_part(mesh, faces))
+        .collect();
+    parts.sort_by(|a, b| b.volume.total_cmp(&a.volume));
+    let mut part_of_face = vec![0; mesh.faces.len()];
+    for (p, part) in parts.iter().enumerate() {
+        for &f in &part.faces {
+            part_of_face[f as usize] = p as u32;
+        }
+    }
+    let volume: Real = parts.iter().map(|p| p.volume).sum();
+    let hulls: Real = parts.iter().map(|p| p.hull_volume).sum();
+    // Merging can undo the gain of the cut; a decomposition no simpler than the object is
+    // dropped.
+    if parts.len() < 2 || hulls >= object_hull {
+        return Segmentation {
+            scale: None,
+            trials: trials
+                .iter()
+                .map(|c| (c.scale, c.hull_volume_sum))
+                .collect(),
+            ..whole()
+        };
+    }
+    let convexity_gain = (volume / hulls).clamp(0.0, 1.0) - convexity;
+    Segmentation {
+        parts,
+        part_of_face,
+        scale: Some(best.scale),
+        trials: trials
+            .iter()
+            .map(|c| (c.scale, c.hull_volume_sum))
+            .collect(),
+        convexity,
+        convexity_gain,
+    }
+}
+
+/// The closed part made of `faces` of `mesh`, measured.
+fn make_part(mesh: &TriMesh, mut faces: Vec<u32>) -> Part {
+    faces.sort_unstable();
+    let closed = close_part(mesh, &faces);
+    let (volume, center_of_mass) = MassProperties::of(&closed)
+        .map_or((0.0, Point::origin()), |m| (m.volume, m.center_of_mass));
+    let hull_volume = hull_volume(&closed.vertices);
+    Part {
+        curvature: curvature(mesh, &faces),
+        convexity: if hull_volume > 0.0 {
+            (volume / hull_volume).clamp(0.0, 1.0)
+        } else {
+            0.0
+        },
+        mesh: closed,
+        volume,
+        center_of_mass,
+        hull_volume,
+        faces,
+    }
+}
+
+/// Volume of the convex hull of `points`, m³ (0 when they span none).
+fn hull_volume(points: &[Point]) -> Real {
+    convex_hull(points)
+        .ok()
+        .and_then(|h| MassProperties::of(&h))
+        .map_or(0.0, |m| m.volume)
+}
