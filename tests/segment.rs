@@ -4,7 +4,6 @@
 //! Run with `-- --nocapture` to see the figures of every object.
 
 mod common;
-#[path = "segment_solids.rs"]
 mod solids;
 
 use graspd::geometry::{MassProperties, Point, PointCloud, Real, TriMesh, Vector, convex_hull};

@@ -115,3 +115,63 @@ fn split_at_repeats(sequence: &[u32]) -> Vec<Vec<u32>> {
     }
     loops
 }
+
+#[cfg(test)]
+pub(super) mod tests {
+    use super::*;
+    use crate::geometry::MassProperties;
+
+    /// The unit cube [0, 1]³ with outward faces; faces 2 and 3 are its top (z = 1).
+    pub(in crate::segment) fn cube() -> TriMesh {
+        let v = |x: Real, y: Real, z: Real| Point::new(x, y, z);
+        TriMesh::new(
+            vec![
+                v(0., 0., 0.),
+                v(1., 0., 0.),
+                v(1., 1., 0.),
+                v(0., 1., 0.),
+                v(0., 0., 1.),
+                v(1., 0., 1.),
+                v(1., 1., 1.),
+                v(0., 1., 1.),
+            ],
+            vec![
+                [0, 2, 1],
+                [0, 3, 2],
+                [4, 5, 6],
+                [4, 6, 7],
+                [0, 1, 5],
+                [0, 5, 4],
+                [2, 3, 7],
+                [2, 7, 6],
+                [1, 2, 6],
+                [1, 6, 5],
+                [0, 4, 7],
+                [0, 7, 3],
+            ],
+        )
+    }
+
+    #[test]
+    fn both_sides_of_a_cut_are_closed_and_their_volumes_add_up() {
+        let cube = cube();
+        let top = close_part(&cube, &[2, 3]);
+        let rest = close_part(
+            &cube,
+            &(0..12).filter(|f| ![2, 3].contains(f)).collect::<Vec<_>>(),
+        );
+        assert!(top.topology().is_closed_manifold());
+        assert!(rest.topology().is_closed_manifold());
+        assert_eq!(top.faces.len(), 2 + 4, "the top quad and a 4-triangle cap");
+        let volume = MassProperties::of(&rest).expect("a solid").volume;
+        assert!((volume - 1.0).abs() < 1e-12, "{volume}");
+    }
+
+    #[test]
+    fn a_whole_closed_mesh_needs_no_cap() {
+        let cube = cube();
+        let closed = close_part(&cube, &(0..12).collect::<Vec<_>>());
+        assert_eq!(closed.faces.len(), 12);
+        assert_eq!(closed.vertices.len(), 8);
+    }
+}

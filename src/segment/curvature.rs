@@ -22,3 +22,19 @@ pub fn curvature(mesh: &TriMesh, faces: &[u32]) -> Real {
         0.0
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::close_part::tests::cube;
+    use super::*;
+
+    #[test]
+    fn a_planar_patch_is_flat_and_a_closed_surface_is_curved() {
+        let cube = cube();
+        assert!(curvature(&cube, &[2, 3]).abs() < 1e-12);
+        assert!((curvature(&cube, &(0..12).collect::<Vec<_>>()) - 1.0).abs() < 1e-12);
+        // Two faces at right angles: 1 − √2/2.
+        let c = curvature(&cube, &[2, 3, 4, 5]);
+        assert!((c - (1.0 - 0.5_f64.sqrt())).abs() < 1e-12, "{c}");
+    }
+}

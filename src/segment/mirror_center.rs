@@ -129,3 +129,19 @@ fn closest_point_on_triangle(p: &Point, a: &Point, b: &Point, c: &Point) -> Poin
     let denom = 1.0 / (va + vb + vc);
     a + ab * (vb * denom) + ac * (vc * denom)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::close_part::tests::cube;
+    use super::*;
+
+    #[test]
+    fn a_centre_inside_stays_and_one_outside_moves_into_the_solid() {
+        let cube = cube();
+        let inside = Point::new(0.3, 0.6, 0.5);
+        assert_eq!(mirror_center(&cube, &inside), inside);
+        // Below the bottom face: to the middle of the thickness above its nearest point.
+        let moved = mirror_center(&cube, &Point::new(0.3, 0.6, -0.2));
+        assert!((moved - Point::new(0.3, 0.6, 0.5)).norm() < 1e-6, "{moved}");
+    }
+}

@@ -52,3 +52,21 @@ impl SegmentOptions {
             .collect()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_trials_are_ten_scales_from_one_to_two() {
+        let scales = SegmentOptions::default().trial_scales();
+        assert_eq!(scales.len(), 10);
+        assert_eq!(scales[0], 1.0);
+        assert!((scales[9] - 2.0).abs() < 1e-15);
+        assert!(
+            scales
+                .windows(2)
+                .all(|w| (w[1] - w[0] - 1.0 / 9.0).abs() < 1e-12)
+        );
+    }
+}

@@ -26,3 +26,24 @@ pub fn spherical_mirroring(vertices: &[Point], center: &Point) -> Vec<Point> {
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mirror_images_lie_at_twice_the_radius_less_the_distance() {
+        let c = Point::new(1.0, 2.0, 3.0);
+        let vertices = [
+            Point::new(1.0, 2.0, 5.0),
+            Point::new(1.5, 2.0, 3.0),
+            Point::new(1.0, 1.0, 3.0),
+        ];
+        let mirrored = spherical_mirroring(&vertices, &c);
+        for (v, m) in vertices.iter().zip(&mirrored) {
+            let d = (v - c).norm();
+            assert!(((m - c).norm() - (4.0 - d)).abs() < 1e-12); // r = 2
+            assert!((m - c).normalize().dot(&(v - c).normalize()) > 1.0 - 1e-12);
+        }
+    }
+}

@@ -60,3 +60,35 @@ pub fn split_pinched_vertices(mesh: &TriMesh) -> TriMesh {
     }
     TriMesh::new(vertices, faces)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Point;
+
+    #[test]
+    fn two_tetrahedra_touching_at_a_tip_get_a_vertex_each() {
+        let p = Point::new;
+        let vertices = vec![
+            p(0., 0., 0.),
+            p(1., 0., 0.),
+            p(0., 1., 0.),
+            p(0., 0., 1.),
+            p(-1., 0., 0.),
+            p(0., -1., 0.),
+            p(0., 0., -1.),
+        ];
+        let tet = |a: u32, b: u32, c: u32, d: u32| [[a, c, b], [a, b, d], [a, d, c], [b, c, d]];
+        let mut faces: Vec<[u32; 3]> = tet(0, 1, 2, 3).to_vec();
+        faces.extend(tet(0, 4, 6, 5)); // the mirror image through the origin: also outward
+        let mesh = TriMesh::new(vertices, faces);
+        assert_eq!(mesh.topology().non_manifold_vertices, 1);
+        let split = split_pinched_vertices(&mesh);
+        assert!(
+            split.topology().is_closed_manifold(),
+            "{:?}",
+            split.topology()
+        );
+        assert_eq!(split.vertices.len(), 8);
+    }
+}

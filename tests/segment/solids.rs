@@ -1,7 +1,5 @@
 //! Compound solids for the segmentation tests (issue 3): point clouds with normals sampled on
 //! unions of spheres, boxes, cylinders and tori, the points inside another primitive dropped.
-#![allow(dead_code)] // each test binary uses its own part of this module
-
 use graspd::geometry::{Point, PointCloud, Real, Vector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
