@@ -4,6 +4,7 @@
 //! Run with `-- --nocapture` to see the figures of every object.
 
 mod common;
+#[path = "segment/solids.rs"]
 mod solids;
 
 use graspd::geometry::{MassProperties, Point, PointCloud, Real, TriMesh, Vector, convex_hull};
