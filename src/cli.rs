@@ -101,6 +101,24 @@ fn run_analyze(args: AnalyzeArgs) -> Result<Value, String> {
     }
     let mut output = serde_json::to_value(&analysis.object).map_err(|e| e.to_string())?;
     output["timings_ms"] = serde_json::to_value(&analysis.timings).map_err(|e| e.to_string())?;
+    if args.include.contains(&Include::Parts) {
+        let segmentation = &analysis.segmentation;
+        output["part_of_face"] = json!(segmentation.part_of_face);
+        let parts: Vec<Value> = segmentation
+            .parts
+            .iter()
+            .map(|p| {
+                json!({
+                    "volume": p.volume,
+                    "center_of_mass": [p.center_of_mass.x, p.center_of_mass.y, p.center_of_mass.z],
+                    "hull_volume": p.hull_volume,
+                    "convexity": p.convexity,
+                    "faces": p.faces.len(),
+                })
+            })
+            .collect();
+        output["part_measures"] = json!(parts);
+    }
     if let Some(descriptor) = &analysis.descriptor {
         output["descriptor"] = json!(descriptor.values);
     }

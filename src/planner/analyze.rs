@@ -12,6 +12,7 @@ use crate::geometry::{MassProperties, PointCloud, Real, TriMesh, convex_hull};
 use crate::reconstruct::{
     ReconstructError, ReconstructOptions, Reconstruction, confidence, reconstruct,
 };
+use crate::segment::{SegmentOptions, Segmentation, segment};
 
 /// Parameters of the analysis; every default is the paper's.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,6 +28,8 @@ pub struct AnalyzeOptions {
     pub decimate: DecimateOptions,
     pub interpolate: InterpolateOptions,
     pub reconstruct: ReconstructOptions,
+    /// Segmentation of complex objects (paper III; default: the paper's parameters).
+    pub segment: SegmentOptions,
     /// Compute the shape descriptor with these options (default: not computed).
     pub descriptor: Option<DescriptorOptions>,
 }
@@ -42,6 +45,7 @@ impl Default for AnalyzeOptions {
             decimate: DecimateOptions::default(),
             interpolate: InterpolateOptions::default(),
             reconstruct: ReconstructOptions::default(),
+            segment: SegmentOptions::default(),
             descriptor: None,
         }
     }
@@ -64,8 +68,10 @@ pub struct ObjectReport {
     pub convexity: Real,
     /// Fraction of the points the mesh represents.
     pub mesh_confidence: Real,
-    /// Graspable parts (1 until segmentation runs).
+    /// Graspable parts (1 for objects with convexity ≥ 0.85, which are not segmented).
     pub parts: usize,
+    /// Convexity of the decomposition minus that of the object (0 when not segmented).
+    pub convexity_gain: Real,
     /// Points received, including the non-finite ones dropped.
     pub points_in: usize,
     /// Points the mesh was built from.
@@ -78,6 +84,8 @@ pub struct Analysis {
     pub object: ObjectReport,
     pub mesh: TriMesh,
     pub mass: MassProperties,
+    /// The object's parts (one part, the whole, for simple objects).
+    pub segmentation: Segmentation,
     /// The 3-D Zernike descriptor, when the options asked for it.
     pub descriptor: Option<Descriptor>,
     pub timings: Timings,
@@ -183,6 +191,8 @@ pub fn analyze(
     let hull_volume = MassProperties::of(&hull)
         .map_or(mass.volume, |h| h.volume)
         .max(mass.volume);
+    cancel.check()?;
+    let segmentation = timings.time("segment", || segment(&mesh, &mass, &options.segment));
     let object = ObjectReport {
         volume: mass.volume,
         center_of_mass: mass.center_of_mass.coords.into(),
@@ -191,7 +201,8 @@ pub fn analyze(
         hull_volume,
         convexity: (mass.volume / hull_volume).clamp(0.0, 1.0),
         mesh_confidence,
-        parts: 1,
+        parts: segmentation.parts.len().max(1),
+        convexity_gain: segmentation.convexity_gain,
         points_in,
         points_used: samples.len(),
     };
@@ -208,6 +219,7 @@ pub fn analyze(
         object,
         mesh,
         mass,
+        segmentation,
         descriptor,
         timings,
     })
