@@ -395,7 +395,7 @@ components:
     ObjectFields:
       description: The object's measures, shared by `AnalyzeResponse` and `GraspResponse.object`.
       type: object
-      required: [volume, center_of_mass, principal_axes, surface_area, hull_volume, convexity, mesh_confidence, parts, points_in, points_used]
+      required: [volume, center_of_mass, principal_axes, surface_area, hull_volume, convexity, mesh_confidence, parts, convexity_gain, points_in, points_used]
       properties:
         volume:
           description: m³, of the reconstructed closed mesh.
@@ -432,6 +432,9 @@ components:
           description: Parts of the segmentation (1 when the object was not segmented).
           type: integer
           minimum: 1
+        convexity_gain:
+          description: Convexity of the decomposition (Σ part volumes / Σ part hull volumes) minus the object's; 0 when it was not segmented.
+          type: number
         points_in:
           description: Points the body held, non-finite ones included.
           type: integer
@@ -466,11 +469,18 @@ components:
         mesh:
           $ref: '#/components/schemas/Mesh'
         part_of_face:
-          description: Index of the part every face belongs to.
+          description: Index of the part every face belongs to (into `part_measures`).
           type: array
           items:
             type: integer
             minimum: 0
+        part_measures:
+          description: The parts of the segmentation, largest volume first (one, the whole, for a simple object).
+          type: array
+          minItems: 1
+          items:
+            $ref: '#/components/schemas/PartMeasures'
+
         descriptor:
           description: The 49 rotation-invariant 3-D Zernike norms F_nl, ordered by n then l.
           type: array
@@ -478,6 +488,27 @@ components:
             type: number
           minItems: 49
           maxItems: 49
+    PartMeasures:
+      type: object
+      required: [volume, center_of_mass, hull_volume, convexity, faces]
+      additionalProperties: false
+      properties:
+        volume:
+          description: m³, of the closed part.
+          type: number
+        center_of_mass:
+          $ref: '#/components/schemas/Vec3'
+        hull_volume:
+          description: m³.
+          type: number
+        convexity:
+          type: number
+          minimum: 0
+          maximum: 1
+        faces:
+          description: Faces of the object mesh in the part.
+          type: integer
+          minimum: 0
     AnalyzeResponse:
       allOf:
         - $ref: '#/components/schemas/ObjectFields'

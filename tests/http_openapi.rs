@@ -123,6 +123,9 @@ fn schema_example(name: &str) -> Value {
         "Timings" => serde_json::json!({"mesh": 1.0, "total": 1.0}),
         "Mesh" => serde_json::json!({"vertices": [v3], "faces": [[0, 0, 0]]}),
         "Extras" => serde_json::json!({}),
+        "PartMeasures" => {
+            serde_json::json!({"volume": 1.0, "center_of_mass": v3, "hull_volume": 1.0, "convexity": 1.0, "faces": 4})
+        }
         "Contact" => serde_json::json!({"position": v3, "normal": v3}),
         "Hand" => {
             serde_json::json!({"kind": "barrett", "position": v3, "orientation": [1.0, 0.0, 0.0, 0.0],
@@ -135,7 +138,7 @@ fn schema_example(name: &str) -> Value {
         }
         _ => {
             let object = serde_json::json!({"volume": 1.0, "center_of_mass": v3, "principal_axes": [v3, v3, v3],
-                "surface_area": 1.0, "hull_volume": 1.0, "convexity": 1.0, "mesh_confidence": 1.0, "parts": 1,
+                "surface_area": 1.0, "hull_volume": 1.0, "convexity": 1.0, "mesh_confidence": 1.0, "parts": 1, "convexity_gain": 0.0,
                 "points_in": 10, "points_used": 10});
             match name {
                 "ObjectFields" | "Object" => object,
@@ -188,6 +191,10 @@ async fn every_documented_route_is_served_and_its_answers_validate() {
     assert!(faces > 100);
     assert_eq!(answer["part_of_face"].as_array().unwrap().len(), faces);
     assert_eq!(answer["descriptor"].as_array().unwrap().len(), 49);
+    assert_eq!(
+        answer["part_measures"].as_array().unwrap().len() as u64,
+        answer["parts"].as_u64().unwrap()
+    );
 
     // Until the grasp planner lands, /v1/grasp answers with its documented 501.
     let response = server
