@@ -42,7 +42,7 @@ impl AnalyzeResponse {
             }),
             part_of_face: request
                 .include_parts
-                .then(|| analysis.segmentation.part_of_face),
+                .then_some(analysis.segmentation.part_of_face),
             descriptor: analysis.descriptor.map(|d| d.values),
             object: analysis.object,
             timings_ms: analysis.timings,
