@@ -64,7 +64,7 @@ pub fn true_mesh(id: &str) -> TriMesh {
             _ => {}
         }
     }
-    let mut numbers = |line: &str| line.split_whitespace().map(|w| w.parse::<f64>().unwrap()).collect::<Vec<_>>();
+    let numbers = |line: &str| line.split_whitespace().map(|w| w.parse::<f64>().unwrap()).collect::<Vec<_>>();
     let vertices = (0..n_vertices)
         .map(|_| {
             let v = numbers(lines.next().unwrap());

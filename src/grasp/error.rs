@@ -1,0 +1,44 @@
+//! Why a grasp could not be scored or planned.
+
+use crate::geometry::Real;
+
+/// Errors of the grasp stage. Messages are lowercase and name the offending value.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GraspError {
+    /// [`super::score_contacts`] takes 2 to 5 contacts.
+    #[error("a grasp needs 2 to 5 contacts, {given} given")]
+    ContactCount { given: usize },
+    /// A contact with a non-finite position or a zero or non-finite normal.
+    #[error("contact {index} has a non-finite position or no normal")]
+    BadContact { index: usize },
+    /// The torque radius ρ must be positive and finite.
+    #[error("torque radius rho must be positive and finite, got {rho}")]
+    TorqueRadius { rho: Real },
+    /// The friction coefficient must be finite and non-negative.
+    #[error("friction coefficient mu must be finite and non-negative, got {mu}")]
+    Friction { mu: Real },
+    /// The threshold must be finite.
+    #[error("quality threshold must be finite, got {threshold}")]
+    Threshold { threshold: Real },
+    /// At least one sample is needed.
+    #[error("the number of samples must be at least 1")]
+    NoSamples,
+    /// No part to sample on, or a mesh without faces.
+    #[error("the mesh has no faces")]
+    EmptyMesh,
+    /// A face names a vertex that does not exist.
+    #[error("face {face} refers to a vertex out of range")]
+    BadFace { face: usize },
+    /// The object mesh encloses no positive volume (open or inverted).
+    #[error("the object mesh encloses no volume: no centre of mass")]
+    NoVolume,
+    /// parry refused to build its BVH.
+    #[error("building the ray-query tree: {0}")]
+    Bvh(String),
+    /// The caller's cancellation check fired (deadline passed, client gone).
+    #[error("grasp search cancelled after {sampled} samples")]
+    Cancelled { sampled: usize },
+    /// Every sample failed before it had three contacts (rays that never left the surface).
+    #[error("no contact triplet could be formed in {sampled} samples")]
+    NoTriplet { sampled: usize },
+}

@@ -1,0 +1,136 @@
+//! A simple solid model of the BarrettHand BH8 at a [`BarrettPose`], checked against the
+//! object mesh for collision with parry (SPEC.md step 13: "a colliding configuration is not
+//! returned as feasible").
+//!
+//! Dimensions. The link lengths are the Denavit–Hartenberg constants of the BH8-series
+//! User's Manual (Barrett Technology, document D3000, section 9.5 "Kinematics"):
+//! Aw = 25 mm (palm centre to a finger's base axis), A1 = 50 mm (base axis to the knuckle),
+//! A2 = 70 mm (proximal link), A3 = 50 mm (distal link, to the fingertip), Dw = 84 mm (wrist
+//! flange to palm surface). The cross-sections are not D-H constants; the values below are
+//! our estimates of the outline (fingers about 25 mm wide, a palm of about 100 mm across)
+//! and are deliberately on the large side, so that "collision-free" errs towards caution.
+//!
+//! Model. Palm: a cylinder of radius [`PALM_RADIUS`] from the palm surface back Dw along
+//! −z. Each finger lies in the plane through the palm axis and its contact: knuckle at
+//! Aw + A1 from the palm centre on the palm surface, towards the contact's azimuth; a
+//! two-link planar chain (A2, A3) whose tip stops [`FINGERTIP_CLEARANCE`] plus the link
+//! radius off the contact along the contact's outward normal (the fingertip touches, it does
+//! not dig in), elbow on the side away from the palm axis (the fingers close inwards). When
+//! the tip is out of reach the links point straight at it. Links are capsules. The palm
+//! frame is the one of [`super::barrett`].
+//!
+//! This is not the BH8's exact inverse kinematics (its coupled proximal/distal joints,
+//! Algorithm 2's remark); it decides whether the hand's volume is clear of the object.
+
+use parry3d_f64::math::{Pose, Rotation, Vector as PVector};
+use parry3d_f64::query::intersection_test;
+use parry3d_f64::shape::{Capsule, Cylinder};
+
+use super::barrett::BarrettPose;
+use super::contact::Contact;
+use super::ray_crossings::{Crossing, SurfaceRays};
+use crate::geometry::{Point, Real, Vector};
+
+/// Aw: palm centre to a finger's base (spread) axis, metres (BH8 manual, D-H table).
+pub const AW: Real = 0.025;
+/// A1: base axis to the knuckle (proximal joint), metres.
+pub const A1: Real = 0.050;
+/// A2: proximal link length, metres.
+pub const A2: Real = 0.070;
+/// A3: distal link length, metres.
+pub const A3: Real = 0.050;
+/// Dw: wrist flange to palm surface (the palm body's depth), metres.
+pub const DW: Real = 0.084;
+/// Palm body radius, metres (estimate of the outline, not a D-H constant).
+pub const PALM_RADIUS: Real = 0.050;
+/// Finger link capsule radius, metres (estimate: links about 25 mm wide).
+pub const LINK_RADIUS: Real = 0.0125;
+/// Gap left between a fingertip capsule and its contact, metres.
+pub const FINGERTIP_CLEARANCE: Real = 0.001;
+
+/// The hand's solids at one pose.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HandSolids {
+    /// Palm cylinder: centre of its top (the palm surface) and its axis (approach).
+    pub palm_surface: Point,
+    pub approach: Vector,
+    /// Per finger (thumb first): knuckle, elbow, fingertip centres.
+    pub fingers: [[Point; 3]; 3],
+    /// Whether each fingertip is within the links' reach.
+    pub reachable: [bool; 3],
+}
+
+/// Places the model at `pose` for `contacts` (thumb first).
+pub fn hand_solids(pose: &BarrettPose, contacts: &[Contact; 3]) -> HandSolids {
+    let z = pose.approach;
+    let palm = pose.position;
+    let mut fingers = [[palm; 3]; 3];
+    let mut reachable = [false; 3];
+    for (j, c) in contacts.iter().enumerate() {
+        let tip = c.position + c.normal * (LINK_RADIUS + FINGERTIP_CLEARANCE);
+        // Radial direction of the finger's plane: the tip's azimuth about the palm axis.
+        let rel = tip - palm;
+        let radial = (rel - z * rel.dot(&z)).try_normalize(1e-12).unwrap_or_else(|| any_perpendicular(&z));
+        let knuckle = palm + radial * (AW + A1);
+        // Planar coordinates (along radial, along z) of the tip relative to the knuckle.
+        let to_tip = tip - knuckle;
+        let (u, h) = (to_tip.dot(&radial), to_tip.dot(&z));
+        let dist = (u * u + h * h).sqrt();
+        let elbow = if dist >= A2 + A3 || dist <= (A2 - A3).abs() || dist == 0.0 {
+            knuckle + to_tip * (A2 / dist.max(1e-12))
+        } else {
+            // Law of cosines; of the two elbows take the one farther from the palm axis.
+            let along = (A2 * A2 - A3 * A3 + dist * dist) / (2.0 * dist);
+            let off = (A2 * A2 - along * along).max(0.0).sqrt();
+            let (eu, eh) = (u / dist, h / dist);
+            let (nu, nh) = (eh, -eu); // perpendicular in the finger plane
+            let sign = if nu >= 0.0 { 1.0 } else { -1.0 };
+            let pu = along * eu + sign * off * nu;
+            let ph = along * eh + sign * off * nh;
+            knuckle + radial * pu + z * ph
+        };
+        reachable[j] = dist <= A2 + A3;
+        fingers[j] = [knuckle, elbow, tip];
+    }
+    HandSolids { palm_surface: palm, approach: z, fingers, reachable }
+}
+
+fn any_perpendicular(z: &Vector) -> Vector {
+    let a = if z.x.abs() < 0.9 { Vector::x() } else { Vector::y() };
+    z.cross(&a).normalize()
+}
+
+fn pv(p: &Point) -> PVector {
+    PVector::new(p.x, p.y, p.z)
+}
+
+/// Whether any solid of the hand intersects the object (surfaces touching, or a solid
+/// entirely inside it).
+pub fn collides(solids: &HandSolids, object: &SurfaceRays, scratch: &mut Vec<Crossing>) -> bool {
+    let mesh = object.parry_mesh();
+    let identity = Pose::IDENTITY;
+    let hit = |pose: &Pose, shape: &dyn parry3d_f64::shape::Shape| {
+        // An unsupported pair would be a parry bug; count it as a collision, never as free.
+        intersection_test(pose, shape, &identity, mesh).map_or(true, |i| i.intersecting)
+    };
+    // Palm: parry's cylinder is along its local y axis, centred; shift it back by Dw/2.
+    let centre = solids.palm_surface - solids.approach * (DW / 2.0);
+    let rotation = Rotation::from_rotation_arc(PVector::Y, pv(&Point::from(solids.approach)));
+    let palm_pose = Pose::from_parts(pv(&centre), rotation);
+    if hit(&palm_pose, &Cylinder::new(DW / 2.0, PALM_RADIUS)) || object.contains(&centre, scratch) {
+        return true;
+    }
+    for [knuckle, elbow, tip] in &solids.fingers {
+        for (a, b) in [(knuckle, elbow), (elbow, tip)] {
+            let capsule = Capsule::new(pv(a), pv(b), LINK_RADIUS);
+            if hit(&identity, &capsule) {
+                return true;
+            }
+            let mid = Point::from((a.coords + b.coords) / 2.0);
+            if object.contains(&mid, scratch) {
+                return true;
+            }
+        }
+    }
+    false
+}

@@ -1,0 +1,37 @@
+//! What a grasp search may be asked to do, with the paper's defaults.
+
+use serde::{Deserialize, Serialize};
+
+use crate::geometry::Real;
+
+/// Which hand to configure for the chosen triplet.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum HandKind {
+    /// The BarrettHand BH8 (paper section IV-C, Algorithm 2) with a collision check.
+    #[default]
+    Barrett,
+    /// Contacts only: no hand pose, no collision check.
+    None,
+}
+
+/// Options of [`super::plan_grasp`]. Every field's default is the paper's value.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GraspOptions {
+    /// Coulomb friction coefficient μ. Default 1 (section V-E: rubber-coated fingers).
+    pub mu: Real,
+    /// Triplets sampled at most, N, shared among the parts. Default 400 (section IV-A).
+    pub samples: usize,
+    /// Stop at the first grasp whose eps_L1 reaches this. Default 0.15 (section V-E).
+    pub threshold: Real,
+    /// Seed of the sampler: equal requests and seeds give equal grasps. Default 0.
+    pub seed: u64,
+    /// Hand to configure. Default [`HandKind::Barrett`].
+    pub hand: HandKind,
+}
+
+impl Default for GraspOptions {
+    fn default() -> Self {
+        Self { mu: 1.0, samples: 400, threshold: 0.15, seed: 0, hand: HandKind::Barrett }
+    }
+}

@@ -1,0 +1,266 @@
+//! The grasp search of paper section IV-A (SPEC.md steps 11–13): up to N triplets by
+//! Algorithm 1, shared among the parts in proportion to their size, each scored by eps_L1;
+//! stop at the first that reaches the threshold (and whose hand is collision-free), else take
+//! the best.
+//!
+//! *Determinism.* Sample i draws from its own ChaCha8 stream (seed = the request's seed,
+//! stream = i), so a sample's triplet does not depend on which thread runs it or on what ran
+//! before. Samples are evaluated in parallel in fixed blocks of [`BLOCK`]; after each block
+//! the lowest index that clears the threshold wins — exactly what a sequential loop would
+//! pick — and statistics are counted up to it. The same request and seed give the same
+//! grasp on any number of threads.
+//!
+//! *Hand.* With [`HandKind::Barrett`], Algorithm 2 and the collision check run only for
+//! candidates that could be chosen: a candidate that collides is skipped (counted in
+//! `collision_rejections`), so a colliding grasp is returned only when no force-closure
+//! triplet of the search has a collision-free hand; it then says `collision_free: false`.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+
+use super::barrett::barrett_pose;
+use super::contact::Contact;
+use super::eps_l1::{Quality, score_unit_contacts};
+use super::error::GraspError;
+use super::grasp_plan::{Grasp, GraspPlan, HandConfig, SearchStats};
+use super::hand_model::{collides, hand_solids};
+use super::object_frame::ObjectFrame;
+use super::options::{GraspOptions, HandKind};
+use super::ray_crossings::SurfaceRays;
+use super::triplet_sampling::sample_triplet;
+use crate::geometry::{Real, TriMesh};
+
+/// Samples evaluated in parallel between two threshold checks. Fixed (not the thread
+/// count) so that the work done never changes the answer.
+pub const BLOCK: usize = 16;
+
+/// One scored sample.
+#[derive(Debug, Clone, Copy)]
+struct Sample {
+    part: usize,
+    contacts: Option<[Contact; 3]>,
+    quality: Quality,
+}
+
+/// Plans a grasp on `parts` (the object itself, or the parts of its segmentation, each a
+/// closed mesh) of `object`.
+///
+/// `cancel` is polled before every sample (from several threads): when it returns true the
+/// search stops with [`GraspError::Cancelled`]. Pass `&|| false` to never cancel.
+///
+/// The answer is always the best the search found: `force_closure` is false only when no
+/// sample had force closure. Errors: invalid options, an empty part, cancellation, or no
+/// triplet at all.
+pub fn plan_grasp(
+    parts: &[&TriMesh],
+    object: &ObjectFrame,
+    options: &GraspOptions,
+    cancel: &(dyn Fn() -> bool + Sync),
+) -> Result<GraspPlan, GraspError> {
+    if !(options.mu.is_finite() && options.mu >= 0.0) {
+        return Err(GraspError::Friction { mu: options.mu });
+    }
+    if !options.threshold.is_finite() {
+        return Err(GraspError::Threshold { threshold: options.threshold });
+    }
+    if options.samples == 0 {
+        return Err(GraspError::NoSamples);
+    }
+    if !(object.rho.is_finite() && object.rho > 0.0) {
+        return Err(GraspError::TorqueRadius { rho: object.rho });
+    }
+    if parts.is_empty() {
+        return Err(GraspError::EmptyMesh);
+    }
+    let part_rays = parts.iter().map(|p| SurfaceRays::new(p)).collect::<Result<Vec<_>, _>>()?;
+    let object_rays = match (options.hand, parts) {
+        (HandKind::None, _) => None,
+        (HandKind::Barrett, [only]) if std::ptr::eq(*only, object.mesh) => None, // reuse part 0
+        (HandKind::Barrett, _) => Some(SurfaceRays::new(object.mesh)?),
+    };
+    let collision_rays = object_rays.as_ref().unwrap_or(&part_rays[0]);
+
+    let areas: Vec<Real> = parts.iter().map(|p| p.surface_area()).collect();
+    let samples_per_part = share(options.samples, &areas);
+    let schedule = schedule(&samples_per_part);
+
+    let score = |i: usize| -> Option<Sample> {
+        if cancel() {
+            return None;
+        }
+        let part = schedule[i];
+        let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
+        rng.set_stream(i as u64);
+        let mut scratch = Vec::new();
+        let contacts = sample_triplet(parts[part], &part_rays[part], options.mu, &mut rng, &mut scratch).ok();
+        let quality = contacts.map_or(Quality::NONE, |c| {
+            score_unit_contacts(&c, &object.center_of_mass, object.rho, options.mu)
+        });
+        Some(Sample { part, contacts, quality })
+    };
+
+    // Hand configuration of a sample: (config, collision free), cached by sample index.
+    let mut hands: Vec<Option<Option<HandConfig>>> = vec![None; options.samples];
+    let mut stats = SearchStats { samples_planned: options.samples, samples_per_part, ..SearchStats::default() };
+    let mut hand_of = |i: usize, contacts: &[Contact; 3], stats: &mut SearchStats| -> Option<HandConfig> {
+        if options.hand == HandKind::None {
+            return None;
+        }
+        if let Some(cached) = hands[i] {
+            return cached;
+        }
+        stats.hand_checks += 1;
+        let mut scratch = Vec::new();
+        let config = barrett_pose(contacts, collision_rays, &mut scratch).map(|pose| {
+            let solids = hand_solids(&pose, contacts);
+            let free = pose.palm_clearance > 0.0 && !collides(&solids, collision_rays, &mut scratch);
+            let q = pose.orientation.into_inner();
+            HandConfig {
+                kind: HandKind::Barrett,
+                position: pose.position.coords.into(),
+                orientation: [q.w, q.i, q.j, q.k],
+                spread: pose.spread,
+                extension: pose.extension,
+                collision_free: free,
+            }
+        });
+        if !config.is_some_and(|c| c.collision_free) {
+            stats.collision_rejections += 1;
+        }
+        hands[i] = Some(config);
+        config
+    };
+    let feasible = |hand: &Option<HandConfig>| options.hand == HandKind::None || hand.is_some_and(|h| h.collision_free);
+
+    let mut samples: Vec<Sample> = Vec::with_capacity(options.samples);
+    let mut chosen: Option<(usize, Option<HandConfig>)> = None;
+    'blocks: for start in (0..options.samples).step_by(BLOCK) {
+        let end = (start + BLOCK).min(options.samples);
+        let block: Vec<Option<Sample>> = (start..end).into_par_iter().map(score).collect();
+        for s in block {
+            let Some(s) = s else {
+                return Err(GraspError::Cancelled { sampled: samples.len() });
+            };
+            samples.push(s);
+        }
+        for i in start..end {
+            let s = samples[i];
+            if let (Some(contacts), true) = (s.contacts, s.quality.force_closure && s.quality.eps >= options.threshold) {
+                let hand = hand_of(i, &contacts, &mut stats);
+                if feasible(&hand) {
+                    chosen = Some((i, hand));
+                    stats.reached_threshold = true;
+                    break 'blocks;
+                }
+            }
+        }
+    }
+
+    let used = chosen.map_or(options.samples, |(i, _)| i + 1);
+    if chosen.is_none() {
+        // Best force-closure sample with a feasible hand; else the best overall.
+        let mut order: Vec<usize> = (0..used).filter(|&i| samples[i].quality.force_closure).collect();
+        order.sort_by(|&a, &b| samples[b].quality.eps.total_cmp(&samples[a].quality.eps).then(a.cmp(&b)));
+        for &i in &order {
+            let Some(contacts) = samples[i].contacts else { continue };
+            let hand = hand_of(i, &contacts, &mut stats);
+            if feasible(&hand) {
+                chosen = Some((i, hand));
+                break;
+            }
+        }
+        if chosen.is_none() {
+            let best = order.first().copied().or_else(|| (0..used).find(|&i| samples[i].contacts.is_some()));
+            let Some(i) = best else {
+                return Err(GraspError::NoTriplet { sampled: used });
+            };
+            let contacts = samples[i].contacts.ok_or(GraspError::NoTriplet { sampled: used })?;
+            chosen = Some((i, hand_of(i, &contacts, &mut stats)));
+        }
+    }
+    let (index, hand) = chosen.ok_or(GraspError::NoTriplet { sampled: used })?;
+    let s = samples[index];
+    let contacts = s.contacts.ok_or(GraspError::NoTriplet { sampled: used })?;
+
+    stats.samples_used = used;
+    stats.triplets = samples[..used].iter().filter(|s| s.contacts.is_some()).count();
+    stats.force_closure = samples[..used].iter().filter(|s| s.quality.force_closure).count();
+    stats.chosen_sample = index;
+    stats.chosen_part = s.part;
+    Ok(GraspPlan {
+        grasp: Grasp {
+            contacts,
+            quality: s.quality.eps,
+            force_closure: s.quality.force_closure,
+            center_of_mass: object.center_of_mass.coords.into(),
+            torque_radius: object.rho,
+            hand,
+        },
+        stats,
+    })
+}
+
+/// N shared among parts in proportion to `sizes` (largest remainder; every part with a
+/// positive size gets at least one sample when N allows).
+fn share(n: usize, sizes: &[Real]) -> Vec<usize> {
+    let total: Real = sizes.iter().map(|s| s.max(0.0)).sum();
+    if !(total > 0.0) {
+        let mut out = vec![0; sizes.len()];
+        out[0] = n;
+        return out;
+    }
+    let exact: Vec<Real> = sizes.iter().map(|s| n as Real * s.max(0.0) / total).collect();
+    let mut out: Vec<usize> = exact.iter().map(|e| e.floor() as usize).collect();
+    let mut rest = n - out.iter().sum::<usize>();
+    let mut order: Vec<usize> = (0..sizes.len()).collect();
+    order.sort_by(|&a, &b| (exact[b] - exact[b].floor()).total_cmp(&(exact[a] - exact[a].floor())).then(a.cmp(&b)));
+    for &i in order.iter().cycle().take(sizes.len() * 2) {
+        if rest == 0 {
+            break;
+        }
+        if out[i] == 0 || exact[i] - exact[i].floor() > 0.0 {
+            out[i] += 1;
+            rest -= 1;
+        }
+    }
+    out[0] += rest;
+    out
+}
+
+/// The part each sample index goes to: parts interleaved evenly (part p's k-th sample at
+/// position (k + ½) N / n_p), so that stopping early does not favour the first part.
+fn schedule(per_part: &[usize]) -> Vec<usize> {
+    let n: usize = per_part.iter().sum();
+    let mut slots: Vec<(Real, usize)> = Vec::with_capacity(n);
+    for (p, &count) in per_part.iter().enumerate() {
+        for k in 0..count {
+            slots.push(((k as Real + 0.5) * n as Real / count as Real, p));
+        }
+    }
+    slots.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    slots.into_iter().map(|(_, p)| p).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn samples_are_shared_in_proportion_and_sum_to_n() {
+        assert_eq!(share(400, &[1.0]), vec![400]);
+        let s = share(400, &[3.0, 1.0]);
+        assert_eq!(s, vec![300, 100]);
+        let s = share(10, &[1.0, 1.0, 1.0]);
+        assert_eq!(s.iter().sum::<usize>(), 10);
+        assert!(s.iter().all(|&k| k >= 3));
+    }
+
+    #[test]
+    fn the_schedule_interleaves_parts() {
+        let s = schedule(&[3, 1]);
+        assert_eq!(s.len(), 4);
+        assert_eq!(s.iter().filter(|&&p| p == 1).count(), 1);
+        assert_ne!(s[3], 1, "the small part is not left to the end");
+    }
+}

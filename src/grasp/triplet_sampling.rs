@@ -1,0 +1,85 @@
+//! One contact triplet by Algorithm 1 of the paper (section IV-A, SPEC.md step 11).
+//!
+//! - finger 1 at the centre of a random triangle Δ_r (uniform over faces, as `rand(1, m)`);
+//! - ray r1 from it along −n(Δ_r) tilted by α ~ N(0, atan μ) about a random axis
+//!   perpendicular to the normal;
+//! - finger 2 where r1 leaves the surface;
+//! - the thumb (finger 0) where a ray from the midpoint of f1 f2, perpendicular to f1 f2 in a
+//!   random direction, leaves the surface.
+//!
+//! *Which crossing.* Algorithm 1 asks for "one at which the surface is penetrated outwards"
+//! when the ray meets the mesh several times. We take the **first** outward crossing, the
+//! point where the ray leaves the slab of material it entered at f1, rather than the
+//! farthest: then the whole segment f1 f2 lies inside the solid, so its midpoint — the
+//! thumb ray's origin — is inside too and the thumb ray's exit is well defined; the two
+//! fingers squeeze one piece of material instead of pressing across a cavity (the farthest
+//! exit on a mug would pair the outer wall with the handle's far side); and the span stays
+//! within a hand's reach.
+
+use rand::Rng;
+use rand_distr::StandardNormal;
+
+use super::contact::Contact;
+use super::eps_l1::tangent_basis;
+use super::ray_crossings::{Crossing, SurfaceRays};
+use crate::geometry::{Point, Real, TriMesh, Vector};
+
+/// Why a sample produced no triplet (it still counts as one of the N samples).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SampleFailure {
+    /// The chosen face has zero area.
+    DegenerateFace,
+    /// |α| ≥ 90°: the tilted ray points out of the surface, not into the material.
+    RayLeavesAtOnce,
+    /// Ray r1 found no outward crossing (an open or leaky mesh).
+    NoSecondFinger,
+    /// The thumb ray found no outward crossing.
+    NoThumb,
+}
+
+/// Samples one triplet on `mesh` (whose BVH is `rays`), finger 0 = thumb, then f1, f2, as
+/// the HTTP contract orders them.
+pub fn sample_triplet<R: Rng>(
+    mesh: &TriMesh,
+    rays: &SurfaceRays,
+    mu: Real,
+    rng: &mut R,
+    scratch: &mut Vec<Crossing>,
+) -> Result<[Contact; 3], SampleFailure> {
+    let r = rng.random_range(0..mesh.faces.len());
+    let n1 = mesh.face_normal(r);
+    if n1 == Vector::zeros() {
+        return Err(SampleFailure::DegenerateFace);
+    }
+    let f1 = mesh.face_center(r);
+
+    // r1 = rotate(−n, α), α = normrnd(0, atan μ), about an axis ⟂ n at a uniform angle.
+    let alpha: Real = rng.sample::<Real, _>(StandardNormal) * mu.atan();
+    let phi = rng.random_range(0.0..std::f64::consts::TAU);
+    let (t1, t2) = tangent_basis(&n1);
+    let axis = phi.cos() * t1 + phi.sin() * t2;
+    // Rodrigues with axis ⟂ (−n): v cos α + (axis × v) sin α.
+    let inward = -n1;
+    let d1 = inward * alpha.cos() + axis.cross(&inward) * alpha.sin();
+    if d1.dot(&inward) <= 0.0 {
+        return Err(SampleFailure::RayLeavesAtOnce);
+    }
+    let exit2 = rays.first_exit(&f1, &d1, Some(r as u32), scratch).ok_or(SampleFailure::NoSecondFinger)?;
+    let f2 = f1 + d1 * exit2.t;
+
+    // r2 ⟂ f1f2 from the midpoint, uniform in direction around the segment.
+    let mid = Point::from((f1.coords + f2.coords) / 2.0);
+    let along = (f2 - f1).try_normalize(0.0).ok_or(SampleFailure::NoSecondFinger)?;
+    let (b1, b2) = tangent_basis(&along);
+    let psi = rng.random_range(0.0..std::f64::consts::TAU);
+    let d2 = psi.cos() * b1 + psi.sin() * b2;
+    let exit0 = rays.first_exit(&mid, &d2, None, scratch).ok_or(SampleFailure::NoThumb)?;
+    let f0 = mid + d2 * exit0.t;
+
+    Ok([
+        Contact::new(f0, rays.normal(exit0.face)),
+        Contact::new(f1, n1),
+        Contact::new(f2, rays.normal(exit2.face)),
+    ])
+}
+
