@@ -17,8 +17,8 @@ pub enum GraspError {
     /// The friction coefficient must be finite and non-negative.
     #[error("friction coefficient mu must be finite and non-negative, got {mu}")]
     Friction { mu: Real },
-    /// The threshold must be finite.
-    #[error("quality threshold must be finite, got {threshold}")]
+    /// The threshold must be a number (+∞ runs all N samples).
+    #[error("quality threshold must be a number, got {threshold}")]
     Threshold { threshold: Real },
     /// At least one sample is needed.
     #[error("the number of samples must be at least 1")]

@@ -22,7 +22,8 @@ pub struct GraspOptions {
     pub mu: Real,
     /// Triplets sampled at most, N, shared among the parts. Default 400 (section IV-A).
     pub samples: usize,
-    /// Stop at the first grasp whose eps_L1 reaches this. Default 0.15 (section V-E).
+    /// Stop at the first grasp whose eps_L1 reaches this. Default 0.15 (section V-E); +∞
+    /// runs all N samples and returns the best.
     pub threshold: Real,
     /// Seed of the sampler: equal requests and seeds give equal grasps. Default 0.
     pub seed: u64,

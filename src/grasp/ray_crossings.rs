@@ -73,16 +73,17 @@ impl SurfaceRays {
         }
     }
 
-    /// The nearest crossing where the ray leaves the solid (the first outward crossing),
-    /// ignoring `skip` (the face the ray starts on). Ties in `t` go to the lower face index,
-    /// so the answer does not depend on BVH order.
-    pub fn first_exit(&self, origin: &Point, dir: &Vector, skip: Option<u32>, scratch: &mut Vec<Crossing>) -> Option<Crossing> {
+    /// The farthest crossing where the ray leaves the solid (the last outward crossing),
+    /// ignoring `skip` (the face the ray starts on). On a closed mesh the last crossing of a
+    /// ray is always outward and nothing of the object lies beyond it. Ties in `t` go to the
+    /// lower face index, so the answer does not depend on BVH order.
+    pub fn last_exit(&self, origin: &Point, dir: &Vector, skip: Option<u32>, scratch: &mut Vec<Crossing>) -> Option<Crossing> {
         scratch.clear();
         self.crossings(origin, dir, scratch);
         scratch
             .iter()
             .filter(|c| c.outward && Some(c.face) != skip)
-            .min_by(|a, b| a.t.total_cmp(&b.t).then(a.face.cmp(&b.face)))
+            .max_by(|a, b| a.t.total_cmp(&b.t).then(b.face.cmp(&a.face)))
             .copied()
     }
 

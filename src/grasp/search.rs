@@ -61,7 +61,7 @@ pub fn plan_grasp(
     if !(options.mu.is_finite() && options.mu >= 0.0) {
         return Err(GraspError::Friction { mu: options.mu });
     }
-    if !options.threshold.is_finite() {
+    if options.threshold.is_nan() {
         return Err(GraspError::Threshold { threshold: options.threshold });
     }
     if options.samples == 0 {

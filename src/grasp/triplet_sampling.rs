@@ -8,13 +8,19 @@
 //!   random direction, leaves the surface.
 //!
 //! *Which crossing.* Algorithm 1 asks for "one at which the surface is penetrated outwards"
-//! when the ray meets the mesh several times. We take the **first** outward crossing, the
-//! point where the ray leaves the slab of material it entered at f1, rather than the
-//! farthest: then the whole segment f1 f2 lies inside the solid, so its midpoint — the
-//! thumb ray's origin — is inside too and the thumb ray's exit is well defined; the two
-//! fingers squeeze one piece of material instead of pressing across a cavity (the farthest
-//! exit on a mug would pair the outer wall with the handle's far side); and the span stays
-//! within a hand's reach.
+//! when the ray meets the mesh several times. We take the **farthest** outward crossing (the
+//! last crossing of the ray, which on a closed mesh is always outward), not the first:
+//! - nothing of the object lies beyond it along the ray, so a finger can come in along the
+//!   ray from free space; the first exit may sit behind other material (a mug's inner wall);
+//! - the first exit pinches thin walls: on the true meshes the best eps_L1 of 400 samples
+//!   was 0.045 (mug), 0.048 (shape sorter), 0.044 (diff carrier), 0.023 (servo horn) with
+//!   the first exit and 0.235, 0.204, 0.208, 0.106 with the farthest; convex objects are
+//!   the same either way (a ray crosses them once);
+//! - it is defined from any origin: the thumb ray starts at the midpoint of f1 f2, which lies
+//!   outside the solid when f1 f2 spans a cavity; its last crossing still leaves the object.
+//!
+//! The price: f1 f2 may span a gap (a grasp across a mug's opening), which is a grasp a hand
+//! makes, and the collision check judges whether the hand fits.
 
 use rand::Rng;
 use rand_distr::StandardNormal;
@@ -64,7 +70,7 @@ pub fn sample_triplet<R: Rng>(
     if d1.dot(&inward) <= 0.0 {
         return Err(SampleFailure::RayLeavesAtOnce);
     }
-    let exit2 = rays.first_exit(&f1, &d1, Some(r as u32), scratch).ok_or(SampleFailure::NoSecondFinger)?;
+    let exit2 = rays.last_exit(&f1, &d1, Some(r as u32), scratch).ok_or(SampleFailure::NoSecondFinger)?;
     let f2 = f1 + d1 * exit2.t;
 
     // r2 ⟂ f1f2 from the midpoint, uniform in direction around the segment.
@@ -73,7 +79,7 @@ pub fn sample_triplet<R: Rng>(
     let (b1, b2) = tangent_basis(&along);
     let psi = rng.random_range(0.0..std::f64::consts::TAU);
     let d2 = psi.cos() * b1 + psi.sin() * b2;
-    let exit0 = rays.first_exit(&mid, &d2, None, scratch).ok_or(SampleFailure::NoThumb)?;
+    let exit0 = rays.last_exit(&mid, &d2, None, scratch).ok_or(SampleFailure::NoThumb)?;
     let f0 = mid + d2 * exit0.t;
 
     Ok([

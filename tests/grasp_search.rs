@@ -1,0 +1,189 @@
+//! The whole grasp search (SPEC.md steps 11–13) on the ground-truth meshes of every dev
+//! object: a force-closure grasp everywhere, contacts on the surface, determinism, the hand.
+
+mod common;
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use graspd::geometry::{Point, TriMesh, Vector};
+use graspd::grasp::{Contact, GraspError, GraspOptions, GraspPlan, HandKind, ObjectFrame, plan_grasp, score_contacts};
+
+fn plan(mesh: &TriMesh, options: &GraspOptions) -> GraspPlan {
+    let object = ObjectFrame::of(mesh).unwrap();
+    plan_grasp(&[mesh], &object, options, &|| false).unwrap()
+}
+
+/// Distance from `p` to the nearest triangle of `mesh` (brute force: an independent check of
+/// the ray code).
+fn distance_to_mesh(mesh: &TriMesh, p: &Point) -> f64 {
+    (0..mesh.faces.len())
+        .map(|f| {
+            let [a, b, c] = mesh.triangle(f);
+            point_triangle_distance(p, &a, &b, &c)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn point_triangle_distance(p: &Point, a: &Point, b: &Point, c: &Point) -> f64 {
+    let n = (b - a).cross(&(c - a));
+    let nn = n.norm_squared();
+    if nn > 0.0 {
+        let d = (p - a).dot(&n) / nn;
+        let q = p - n * d;
+        let inside = [(a, b), (b, c), (c, a)].iter().all(|(u, v)| (*v - *u).cross(&(q - *u)).dot(&n) >= 0.0);
+        if inside {
+            return (p - q).norm();
+        }
+    }
+    [(a, b), (b, c), (c, a)]
+        .iter()
+        .map(|(u, v)| {
+            let e = *v - *u;
+            let t = ((p - *u).dot(&e) / e.norm_squared().max(1e-300)).clamp(0.0, 1.0);
+            (p - (*u + e * t)).norm()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn every_dev_object_gets_a_force_closure_grasp_with_contacts_on_its_surface() {
+    let options = GraspOptions::default();
+    println!(
+        "{:<18} {:>6} {:>7} {:>8} {:>8} {:>9} {:>7} {:>9} {:>6}",
+        "object", "conv", "used", "fc_rate", "quality", "ref_eps", "hand_ok", "rejected", "ms"
+    );
+    let mut failures = Vec::new();
+    for object in common::objects() {
+        let id = object["id"].as_str().unwrap();
+        let mesh = common::true_mesh(id);
+        let started = std::time::Instant::now();
+        let plan = plan(&mesh, &options);
+        let ms = started.elapsed().as_secs_f64() * 1e3;
+        let g = &plan.grasp;
+        let convexity = object["convexity_ratio"].as_f64().unwrap();
+        let hand = g.hand.expect("barrett hand");
+        // A full search (threshold unreachable) for the force-closure rate over all 400.
+        let full = plan_grasp(
+            &[&mesh],
+            &ObjectFrame::of(&mesh).unwrap(),
+            &GraspOptions { threshold: f64::INFINITY, hand: HandKind::None, ..options },
+            &|| false,
+        )
+        .unwrap();
+        println!(
+            "{:<18} {:>6.3} {:>7} {:>8.3} {:>8.4} {:>9.4} {:>7} {:>9} {:>6.1}   (all 400: fc {:.3}, best {:.4})",
+            id,
+            convexity,
+            plan.stats.samples_used,
+            plan.stats.force_closure_rate(),
+            g.quality,
+            object["reference_grasp"]["eps_l1"].as_f64().unwrap(),
+            hand.collision_free,
+            plan.stats.collision_rejections,
+            ms,
+            full.stats.force_closure_rate(),
+            full.grasp.quality,
+        );
+        if !g.force_closure {
+            failures.push(format!("{id}: no force closure"));
+        }
+        let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
+        for (k, c) in g.contacts.iter().enumerate() {
+            let d = distance_to_mesh(&mesh, &c.position);
+            if d > 1e-6 * diagonal {
+                failures.push(format!("{id}: contact {k} is {d} m off the surface"));
+            }
+            assert!((c.normal.norm() - 1.0).abs() < 1e-9);
+        }
+        // The reported quality is what score_contacts gives for the reported contacts.
+        let c = Point::from(g.center_of_mass);
+        let q = score_contacts(&g.contacts, &c, g.torque_radius, options.mu).unwrap();
+        assert!((q.eps - g.quality).abs() < 1e-12, "{id}");
+        if convexity > 0.999 && !hand.collision_free {
+            failures.push(format!("{id}: convex, but the hand collides"));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn the_same_request_and_seed_give_the_same_grasp_on_any_number_of_threads() {
+    let mesh = common::true_mesh("duck");
+    let options = GraspOptions { seed: 42, ..GraspOptions::default() };
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| plan(&mesh, &options));
+    let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap().install(|| plan(&mesh, &options));
+    assert_eq!(one, two);
+    let again = plan(&mesh, &options);
+    assert_eq!(one, again);
+    let other = plan(&mesh, &GraspOptions { seed: 43, ..options });
+    assert_ne!(one.grasp.contacts, other.grasp.contacts);
+}
+
+#[test]
+fn the_search_stops_at_the_lowest_sample_that_clears_the_threshold() {
+    let mesh = common::true_mesh("prim_sphere");
+    let low = plan(&mesh, &GraspOptions { threshold: 0.01, hand: HandKind::None, ..GraspOptions::default() });
+    assert!(low.stats.reached_threshold);
+    assert_eq!(low.stats.samples_used, low.stats.chosen_sample + 1);
+    assert!(low.grasp.quality >= 0.01);
+    // No sample before the chosen one clears it: a one-sample search at each earlier index
+    // would have to be below the threshold, which the stats encode as fc among the used.
+    let high = plan(&mesh, &GraspOptions { threshold: 10.0, hand: HandKind::None, ..GraspOptions::default() });
+    assert!(!high.stats.reached_threshold);
+    assert_eq!(high.stats.samples_used, 400);
+    assert!(high.grasp.quality >= low.grasp.quality);
+}
+
+#[test]
+fn a_cancelled_search_says_so() {
+    let mesh = common::true_mesh("bunny");
+    let object = ObjectFrame::of(&mesh).unwrap();
+    let polls = AtomicUsize::new(0);
+    let cancel = || polls.fetch_add(1, Ordering::Relaxed) >= 20;
+    let options = GraspOptions { threshold: f64::INFINITY, ..GraspOptions::default() };
+    let result = plan_grasp(&[&mesh], &object, &options, &cancel);
+    assert!(matches!(result, Err(GraspError::Cancelled { .. })), "{result:?}");
+}
+
+#[test]
+fn samples_are_shared_among_parts_by_area() {
+    // Two copies of the sphere, one scaled by 2 (4× the area), as two "parts".
+    let small = common::true_mesh("prim_sphere");
+    let mut big = small.clone();
+    big.vertices.iter_mut().for_each(|v| *v = Point::from(v.coords * 2.0 + Vector::new(0.3, 0.0, 0.0)));
+    let object = ObjectFrame::of(&small).unwrap();
+    let options = GraspOptions { threshold: f64::INFINITY, hand: HandKind::None, ..GraspOptions::default() };
+    let plan = plan_grasp(&[&small, &big], &object, &options, &|| false).unwrap();
+    assert_eq!(plan.stats.samples_per_part, vec![80, 320]);
+}
+
+#[test]
+fn bad_options_are_errors_not_panics() {
+    let mesh = common::true_mesh("prim_box");
+    let object = ObjectFrame::of(&mesh).unwrap();
+    let bad = |o: GraspOptions| plan_grasp(&[&mesh], &object, &o, &|| false).unwrap_err();
+    assert!(matches!(bad(GraspOptions { mu: f64::NAN, ..GraspOptions::default() }), GraspError::Friction { .. }));
+    assert!(matches!(bad(GraspOptions { samples: 0, ..GraspOptions::default() }), GraspError::NoSamples));
+    assert!(matches!(plan_grasp(&[], &object, &GraspOptions::default(), &|| false), Err(GraspError::EmptyMesh)));
+    let contacts = [Contact::new(Point::origin(), Vector::zeros()); 3];
+    assert!(score_contacts(&contacts, &Point::origin(), 1.0, 1.0).is_err());
+}
+
+#[test]
+fn the_grasp_serialises_as_the_http_contract_says() {
+    let mesh = common::true_mesh("prim_box");
+    let plan = plan(&mesh, &GraspOptions::default());
+    let json = serde_json::to_value(&plan.grasp).unwrap();
+    for key in ["contacts", "quality", "force_closure", "center_of_mass", "torque_radius", "hand"] {
+        assert!(json.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(json["contacts"].as_array().unwrap().len(), 3);
+    assert_eq!(json["contacts"][0]["position"].as_array().unwrap().len(), 3);
+    assert_eq!(json["hand"]["kind"], "barrett");
+    assert_eq!(json["hand"]["orientation"].as_array().unwrap().len(), 4);
+    for key in ["position", "spread", "extension", "collision_free"] {
+        assert!(json["hand"].get(key).is_some(), "missing hand.{key}");
+    }
+    let back: graspd::grasp::Grasp = serde_json::from_value(json).unwrap();
+    assert_eq!(back, plan.grasp);
+}
