@@ -10,7 +10,9 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use graspd::geometry::{MassProperties, TriMesh};
-use graspd::grasp::{GraspOptions, HandKind, ObjectFrame, SurfaceRays, plan_grasp, sample_triplet, score_contacts};
+use graspd::grasp::{
+    GraspOptions, HandKind, ObjectFrame, SurfaceRays, plan_grasp, sample_triplet, score_contacts,
+};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -29,13 +31,16 @@ fn scored_triplet(c: &mut Criterion) {
             })
         });
         // eps_L1 alone, over a fixed set of 64 sampled triplets.
-        let triplets: Vec<_> =
-            (0..64).filter_map(|_| sample_triplet(&mesh, &rays, 1.0, &mut rng, &mut scratch).ok()).collect();
+        let triplets: Vec<_> = (0..64)
+            .filter_map(|_| sample_triplet(&mesh, &rays, 1.0, &mut rng, &mut scratch).ok())
+            .collect();
         let mut k = 0;
         c.bench_function(&format!("eps_l1/{id}"), |b| {
             b.iter(|| {
                 k = (k + 1) % triplets.len();
-                black_box(score_contacts(&triplets[k], &frame.center_of_mass, frame.rho, 1.0).unwrap())
+                black_box(
+                    score_contacts(&triplets[k], &frame.center_of_mass, frame.rho, 1.0).unwrap(),
+                )
             })
         });
     }
@@ -50,8 +55,21 @@ fn whole_search(c: &mut Criterion) {
         let mesh: TriMesh = common::true_mesh(id);
         for (name, options) in [
             ("default", GraspOptions::default()),
-            ("all_400", GraspOptions { threshold: f64::INFINITY, ..GraspOptions::default() }),
-            ("all_400_no_hand", GraspOptions { threshold: f64::INFINITY, hand: HandKind::None, ..GraspOptions::default() }),
+            (
+                "all_400",
+                GraspOptions {
+                    threshold: f64::INFINITY,
+                    ..GraspOptions::default()
+                },
+            ),
+            (
+                "all_400_no_hand",
+                GraspOptions {
+                    threshold: f64::INFINITY,
+                    hand: HandKind::None,
+                    ..GraspOptions::default()
+                },
+            ),
         ] {
             group.bench_function(format!("{id}/{name}"), |b| {
                 b.iter(|| {

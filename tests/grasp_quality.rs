@@ -5,8 +5,8 @@ mod common;
 
 use graspd::geometry::{Point, Real, Vector};
 use graspd::grasp::{
-    CONE_EDGES, Contact, HullDistance, Quality, Wrench, certainly_not_force_closure, eps_of_wrenches,
-    origin_facet_distance, push_primitive_wrenches, score_contacts,
+    CONE_EDGES, Contact, HullDistance, Quality, Wrench, certainly_not_force_closure,
+    eps_of_wrenches, origin_facet_distance, push_primitive_wrenches, score_contacts,
 };
 use proptest::prelude::*;
 use qhull_enhanced::Qh;
@@ -24,7 +24,10 @@ fn wrenches(contacts: &[Contact], c: &Point, rho: Real, mu: Real) -> Vec<Wrench>
 /// The smallest signed origin-to-facet distance by Qhull (`None` when Qhull finds the input
 /// flat). Qhull's hyperplanes are `normal · x + offset = 0` with outward normals.
 fn qhull_min_offset(points: &[Wrench]) -> Option<Real> {
-    let qh = Qh::builder().compute(true).build_from_iter(points.iter().copied()).ok()?;
+    let qh = Qh::builder()
+        .compute(true)
+        .build_from_iter(points.iter().copied())
+        .ok()?;
     qh.facets().map(|f| -f.offset()).reduce(Real::min)
 }
 
@@ -74,7 +77,10 @@ fn dot(a: &Wrench, b: &Wrench) -> Real {
 /// edge matrix (a different route from the crate's elimination), or `None` if degenerate.
 fn plane(points: &[Wrench], idx: &[usize; 6]) -> Option<(Wrench, Real)> {
     let base = points[idx[0]];
-    let rows: Vec<Wrench> = idx[1..].iter().map(|&i| std::array::from_fn(|k| points[i][k] - base[k])).collect();
+    let rows: Vec<Wrench> = idx[1..]
+        .iter()
+        .map(|&i| std::array::from_fn(|k| points[i][k] - base[k]))
+        .collect();
     let mut normal = [0.0; 6];
     for (col, n) in normal.iter_mut().enumerate() {
         let m = nalgebra::Matrix5::from_fn(|r, c| rows[r][if c < col { c } else { c + 1 }]);
@@ -109,7 +115,13 @@ fn three_contacts_120_degrees_apart_on_a_sphere_equator_are_force_closure_and_sy
     };
     let q = score_contacts(&contacts(0.0), &Point::origin(), r, 1.0).unwrap();
     assert!(q.force_closure && q.eps > 0.1, "{q:?}");
-    let rotated = score_contacts(&contacts(2.0 * std::f64::consts::PI / 3.0), &Point::origin(), r, 1.0).unwrap();
+    let rotated = score_contacts(
+        &contacts(2.0 * std::f64::consts::PI / 3.0),
+        &Point::origin(),
+        r,
+        1.0,
+    )
+    .unwrap();
     assert!((q.eps - rotated.eps).abs() < 1e-12);
     // Independent computations agree.
     let w = wrenches(&contacts(0.0), &Point::origin(), r, 1.0);
@@ -119,43 +131,73 @@ fn three_contacts_120_degrees_apart_on_a_sphere_equator_are_force_closure_and_sy
     // |f| = √(1 + μ²) and, with |p − c| = ρ, |τ| ≤ √(1 + μ²) too; a wrench is at most
     // √(2(1 + μ²)) = 2 from the origin for μ = 1, and the inscribed ball is smaller still:
     // it cannot reach past the hull's nearest vertex.
-    let nearest_vertex = w.iter().map(|x| dot(x, x).sqrt()).fold(Real::INFINITY, Real::min);
+    let nearest_vertex = w
+        .iter()
+        .map(|x| dot(x, x).sqrt())
+        .fold(Real::INFINITY, Real::min);
     assert!(q.eps < nearest_vertex && nearest_vertex <= 2.0 + 1e-12);
     eprintln!("sphere equator, 120 degrees, mu = 1: eps = {:.6}", q.eps);
     // Without friction three contacts never close: the 24 wrenches collapse to 3 points.
-    assert_eq!(score_contacts(&contacts(0.0), &Point::origin(), r, 0.0).unwrap(), Quality::NONE);
+    assert_eq!(
+        score_contacts(&contacts(0.0), &Point::origin(), r, 0.0).unwrap(),
+        Quality::NONE
+    );
 }
 
 #[test]
 fn four_contacts_on_a_regular_tetrahedron_have_force_closure() {
-    let normals = [Vector::new(1.0, 1.0, 1.0), Vector::new(1.0, -1.0, -1.0), Vector::new(-1.0, 1.0, -1.0), Vector::new(-1.0, -1.0, 1.0)]
-        .map(unit);
+    let normals = [
+        Vector::new(1.0, 1.0, 1.0),
+        Vector::new(1.0, -1.0, -1.0),
+        Vector::new(-1.0, 1.0, -1.0),
+        Vector::new(-1.0, -1.0, 1.0),
+    ]
+    .map(unit);
     let inradius = 0.02;
-    let contacts: Vec<Contact> = normals.iter().map(|n| Contact::new(Point::from(n * inradius), *n)).collect();
+    let contacts: Vec<Contact> = normals
+        .iter()
+        .map(|n| Contact::new(Point::from(n * inradius), *n))
+        .collect();
     let rho = 3.0 * inradius; // a regular tetrahedron's vertices are at 3 × the inradius
     let q = score_contacts(&contacts, &Point::origin(), rho, 1.0).unwrap();
     assert!(q.force_closure && q.eps > 0.0);
     let w = wrenches(&contacts, &Point::origin(), rho, 1.0);
     assert_eq!(w.len(), 4 * CONE_EDGES);
-    assert!((qhull_min_offset(&w).unwrap() - q.eps).abs() < 1e-9, "qhull vs {}", q.eps);
+    assert!(
+        (qhull_min_offset(&w).unwrap() - q.eps).abs() < 1e-9,
+        "qhull vs {}",
+        q.eps
+    );
     // Four frictionless contacts cannot close either (six dimensions need seven).
-    assert!(!score_contacts(&contacts, &Point::origin(), rho, 0.0).unwrap().force_closure);
+    assert!(
+        !score_contacts(&contacts, &Point::origin(), rho, 0.0)
+            .unwrap()
+            .force_closure
+    );
 }
 
 #[test]
 fn two_antipodal_point_contacts_have_no_force_closure() {
     // Their 16 wrenches span five dimensions at most: nothing resists torque about the line
     // through them, so the hull is flat and eps = 0 (point contacts; a soft finger would do).
-    let contacts = [Contact::new(Point::new(0.05, 0.0, 0.0), Vector::x()), Contact::new(Point::new(-0.05, 0.0, 0.0), -Vector::x())];
+    let contacts = [
+        Contact::new(Point::new(0.05, 0.0, 0.0), Vector::x()),
+        Contact::new(Point::new(-0.05, 0.0, 0.0), -Vector::x()),
+    ];
     let w = wrenches(&contacts, &Point::origin(), 0.05, 1.0);
     assert_eq!(origin_facet_distance(&w), HullDistance::Flat);
-    assert_eq!(score_contacts(&contacts, &Point::origin(), 0.05, 1.0).unwrap(), Quality::NONE);
+    assert_eq!(
+        score_contacts(&contacts, &Point::origin(), 0.05, 1.0).unwrap(),
+        Quality::NONE
+    );
 }
 
 #[test]
 fn three_contacts_on_one_side_are_rejected_by_the_pre_check() {
     let n = Vector::z();
-    let contacts: Vec<Contact> = (0..3).map(|k| Contact::new(Point::new(0.01 * k as Real, 0.0, 0.0), n)).collect();
+    let contacts: Vec<Contact> = (0..3)
+        .map(|k| Contact::new(Point::new(0.01 * k as Real, 0.0, 0.0), n))
+        .collect();
     let w = wrenches(&contacts, &Point::origin(), 0.05, 0.5);
     assert!(certainly_not_force_closure(&w));
     assert_eq!(eps_of_wrenches(&w), Quality::NONE);
@@ -168,9 +210,23 @@ fn eps_does_not_depend_on_units_or_placement() {
     let base = score_contacts(&contacts, &c, 0.05, 1.0).unwrap();
     for scale in [1e-3, 1.0, 1e3] {
         let shift = Vector::new(0.3, -7.0, 2.0);
-        let moved: Vec<Contact> = contacts.iter().map(|k| Contact::new(Point::from(k.position.coords * scale + shift), k.normal)).collect();
-        let q = score_contacts(&moved, &Point::from(c.coords * scale + shift), 0.05 * scale, 1.0).unwrap();
-        assert!((q.eps - base.eps).abs() < 1e-9, "scale {scale}: {} vs {}", q.eps, base.eps);
+        let moved: Vec<Contact> = contacts
+            .iter()
+            .map(|k| Contact::new(Point::from(k.position.coords * scale + shift), k.normal))
+            .collect();
+        let q = score_contacts(
+            &moved,
+            &Point::from(c.coords * scale + shift),
+            0.05 * scale,
+            1.0,
+        )
+        .unwrap();
+        assert!(
+            (q.eps - base.eps).abs() < 1e-9,
+            "scale {scale}: {} vs {}",
+            q.eps,
+            base.eps
+        );
     }
 }
 
@@ -178,9 +234,17 @@ fn eps_does_not_depend_on_units_or_placement() {
 fn random_contacts(rng: &mut ChaCha8Rng, n: usize) -> Vec<Contact> {
     (0..n)
         .map(|_| {
-            let dir = unit(Vector::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)));
+            let dir = unit(Vector::new(
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+            ));
             let p = Point::from(dir * 0.05 * rng.random_range(0.5..1.0));
-            let tilt = Vector::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+            let tilt = Vector::new(
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+            );
             Contact::new(p, unit(dir + tilt * 0.8))
         })
         .collect()
@@ -190,19 +254,26 @@ fn random_contacts(rng: &mut ChaCha8Rng, n: usize) -> Vec<Contact> {
 fn the_hull_agrees_with_qhull_to_1e_9_on_random_contact_sets() {
     let mut rng = ChaCha8Rng::seed_from_u64(20240601);
     let (mut compared, mut closed) = (0, 0);
-    for trial in 0..400 {
+    for trial in 0..2000 {
         let n = 3 + trial % 3;
         let contacts = random_contacts(&mut rng, n);
         let mu = rng.random_range(0.3..1.5);
         let rho = rng.random_range(0.05..0.1);
-        let c = Point::new(rng.random_range(-0.01..0.01), rng.random_range(-0.01..0.01), 0.0);
+        let c = Point::new(
+            rng.random_range(-0.01..0.01),
+            rng.random_range(-0.01..0.01),
+            0.0,
+        );
         let w = wrenches(&contacts, &c, rho, mu);
         let mine = origin_facet_distance(&w);
         let HullDistance::Full { min_offset, .. } = mine else {
             panic!("trial {trial}: {mine:?}");
         };
         let theirs = qhull_min_offset(&w).expect("qhull");
-        assert!((min_offset - theirs).abs() < 1e-9, "trial {trial} ({n} contacts): {min_offset} vs qhull {theirs}");
+        assert!(
+            (min_offset - theirs).abs() < 1e-9,
+            "trial {trial} ({n} contacts): {min_offset} vs qhull {theirs}"
+        );
         let q = eps_of_wrenches(&w);
         assert_eq!(q.force_closure, theirs > 1e-9, "trial {trial}");
         if q.force_closure {
@@ -211,7 +282,10 @@ fn the_hull_agrees_with_qhull_to_1e_9_on_random_contact_sets() {
         }
         compared += 1;
     }
-    assert!(closed > 40, "only {closed} of {compared} random sets had force closure: a weak test");
+    assert!(
+        closed > 200,
+        "only {closed} of {compared} random sets had force closure: a weak test"
+    );
 }
 
 #[test]
@@ -220,9 +294,14 @@ fn the_hull_agrees_with_facet_enumeration_on_small_sets() {
     for trial in 0..6 {
         let contacts = random_contacts(&mut rng, 3);
         let w = wrenches(&contacts, &Point::origin(), 0.06, 0.8);
-        let HullDistance::Full { min_offset, .. } = origin_facet_distance(&w) else { panic!() };
+        let HullDistance::Full { min_offset, .. } = origin_facet_distance(&w) else {
+            panic!()
+        };
         let brute = brute_force_min_offset(&w).unwrap();
-        assert!((min_offset - brute).abs() < 1e-9, "trial {trial}: {min_offset} vs {brute}");
+        assert!(
+            (min_offset - brute).abs() < 1e-9,
+            "trial {trial}: {min_offset} vs {brute}"
+        );
     }
 }
 
@@ -250,13 +329,22 @@ fn reference_grasps_of_the_data_score_their_recorded_eps() {
         let id = object["id"].as_str().unwrap();
         let reference = &object["reference_grasp"];
         let contacts: Vec<Contact> = (0..3)
-            .map(|k| Contact::new(common::point(&reference["contacts"][k]), Vector::from(common::point(&reference["normals"][k]).coords)))
+            .map(|k| {
+                Contact::new(
+                    common::point(&reference["contacts"][k]),
+                    Vector::from(common::point(&reference["normals"][k]).coords),
+                )
+            })
             .collect();
         let c = common::point(&object["center_of_mass"]);
         let rho = object["max_vertex_distance_from_com"].as_f64().unwrap();
         let q = score_contacts(&contacts, &c, rho, 1.0).unwrap();
         let want = reference["eps_l1"].as_f64().unwrap();
         assert!((q.eps - want).abs() < 1e-9, "{id}: {} vs {want}", q.eps);
-        assert_eq!(q.force_closure, reference["force_closure"].as_bool().unwrap(), "{id}");
+        assert_eq!(
+            q.force_closure,
+            reference["force_closure"].as_bool().unwrap(),
+            "{id}"
+        );
     }
 }

@@ -6,7 +6,9 @@ mod common;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use graspd::geometry::{Point, TriMesh, Vector};
-use graspd::grasp::{Contact, GraspError, GraspOptions, GraspPlan, HandKind, ObjectFrame, plan_grasp, score_contacts};
+use graspd::grasp::{
+    Contact, GraspError, GraspOptions, GraspPlan, HandKind, ObjectFrame, plan_grasp, score_contacts,
+};
 
 fn plan(mesh: &TriMesh, options: &GraspOptions) -> GraspPlan {
     let object = ObjectFrame::of(mesh).unwrap();
@@ -30,7 +32,9 @@ fn point_triangle_distance(p: &Point, a: &Point, b: &Point, c: &Point) -> f64 {
     if nn > 0.0 {
         let d = (p - a).dot(&n) / nn;
         let q = p - n * d;
-        let inside = [(a, b), (b, c), (c, a)].iter().all(|(u, v)| (*v - *u).cross(&(q - *u)).dot(&n) >= 0.0);
+        let inside = [(a, b), (b, c), (c, a)]
+            .iter()
+            .all(|(u, v)| (*v - *u).cross(&(q - *u)).dot(&n) >= 0.0);
         if inside {
             return (p - q).norm();
         }
@@ -66,7 +70,11 @@ fn every_dev_object_gets_a_force_closure_grasp_with_contacts_on_its_surface() {
         let full = plan_grasp(
             &[&mesh],
             &ObjectFrame::of(&mesh).unwrap(),
-            &GraspOptions { threshold: f64::INFINITY, hand: HandKind::None, ..options },
+            &GraspOptions {
+                threshold: f64::INFINITY,
+                hand: HandKind::None,
+                ..options
+            },
             &|| false,
         )
         .unwrap();
@@ -109,26 +117,57 @@ fn every_dev_object_gets_a_force_closure_grasp_with_contacts_on_its_surface() {
 #[test]
 fn the_same_request_and_seed_give_the_same_grasp_on_any_number_of_threads() {
     let mesh = common::true_mesh("duck");
-    let options = GraspOptions { seed: 42, ..GraspOptions::default() };
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| plan(&mesh, &options));
-    let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap().install(|| plan(&mesh, &options));
+    let options = GraspOptions {
+        seed: 42,
+        ..GraspOptions::default()
+    };
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| plan(&mesh, &options));
+    let two = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap()
+        .install(|| plan(&mesh, &options));
     assert_eq!(one, two);
     let again = plan(&mesh, &options);
     assert_eq!(one, again);
-    let other = plan(&mesh, &GraspOptions { seed: 43, ..options });
+    let other = plan(
+        &mesh,
+        &GraspOptions {
+            seed: 43,
+            ..options
+        },
+    );
     assert_ne!(one.grasp.contacts, other.grasp.contacts);
 }
 
 #[test]
 fn the_search_stops_at_the_lowest_sample_that_clears_the_threshold() {
     let mesh = common::true_mesh("prim_sphere");
-    let low = plan(&mesh, &GraspOptions { threshold: 0.01, hand: HandKind::None, ..GraspOptions::default() });
+    let low = plan(
+        &mesh,
+        &GraspOptions {
+            threshold: 0.01,
+            hand: HandKind::None,
+            ..GraspOptions::default()
+        },
+    );
     assert!(low.stats.reached_threshold);
     assert_eq!(low.stats.samples_used, low.stats.chosen_sample + 1);
     assert!(low.grasp.quality >= 0.01);
     // No sample before the chosen one clears it: a one-sample search at each earlier index
     // would have to be below the threshold, which the stats encode as fc among the used.
-    let high = plan(&mesh, &GraspOptions { threshold: 10.0, hand: HandKind::None, ..GraspOptions::default() });
+    let high = plan(
+        &mesh,
+        &GraspOptions {
+            threshold: 10.0,
+            hand: HandKind::None,
+            ..GraspOptions::default()
+        },
+    );
     assert!(!high.stats.reached_threshold);
     assert_eq!(high.stats.samples_used, 400);
     assert!(high.grasp.quality >= low.grasp.quality);
@@ -140,9 +179,15 @@ fn a_cancelled_search_says_so() {
     let object = ObjectFrame::of(&mesh).unwrap();
     let polls = AtomicUsize::new(0);
     let cancel = || polls.fetch_add(1, Ordering::Relaxed) >= 20;
-    let options = GraspOptions { threshold: f64::INFINITY, ..GraspOptions::default() };
+    let options = GraspOptions {
+        threshold: f64::INFINITY,
+        ..GraspOptions::default()
+    };
     let result = plan_grasp(&[&mesh], &object, &options, &cancel);
-    assert!(matches!(result, Err(GraspError::Cancelled { .. })), "{result:?}");
+    assert!(
+        matches!(result, Err(GraspError::Cancelled { .. })),
+        "{result:?}"
+    );
 }
 
 #[test]
@@ -150,9 +195,15 @@ fn samples_are_shared_among_parts_by_area() {
     // Two copies of the sphere, one scaled by 2 (4× the area), as two "parts".
     let small = common::true_mesh("prim_sphere");
     let mut big = small.clone();
-    big.vertices.iter_mut().for_each(|v| *v = Point::from(v.coords * 2.0 + Vector::new(0.3, 0.0, 0.0)));
+    big.vertices
+        .iter_mut()
+        .for_each(|v| *v = Point::from(v.coords * 2.0 + Vector::new(0.3, 0.0, 0.0)));
     let object = ObjectFrame::of(&small).unwrap();
-    let options = GraspOptions { threshold: f64::INFINITY, hand: HandKind::None, ..GraspOptions::default() };
+    let options = GraspOptions {
+        threshold: f64::INFINITY,
+        hand: HandKind::None,
+        ..GraspOptions::default()
+    };
     let plan = plan_grasp(&[&small, &big], &object, &options, &|| false).unwrap();
     assert_eq!(plan.stats.samples_per_part, vec![80, 320]);
 }
@@ -162,9 +213,24 @@ fn bad_options_are_errors_not_panics() {
     let mesh = common::true_mesh("prim_box");
     let object = ObjectFrame::of(&mesh).unwrap();
     let bad = |o: GraspOptions| plan_grasp(&[&mesh], &object, &o, &|| false).unwrap_err();
-    assert!(matches!(bad(GraspOptions { mu: f64::NAN, ..GraspOptions::default() }), GraspError::Friction { .. }));
-    assert!(matches!(bad(GraspOptions { samples: 0, ..GraspOptions::default() }), GraspError::NoSamples));
-    assert!(matches!(plan_grasp(&[], &object, &GraspOptions::default(), &|| false), Err(GraspError::EmptyMesh)));
+    assert!(matches!(
+        bad(GraspOptions {
+            mu: f64::NAN,
+            ..GraspOptions::default()
+        }),
+        GraspError::Friction { .. }
+    ));
+    assert!(matches!(
+        bad(GraspOptions {
+            samples: 0,
+            ..GraspOptions::default()
+        }),
+        GraspError::NoSamples
+    ));
+    assert!(matches!(
+        plan_grasp(&[], &object, &GraspOptions::default(), &|| false),
+        Err(GraspError::EmptyMesh)
+    ));
     let contacts = [Contact::new(Point::origin(), Vector::zeros()); 3];
     assert!(score_contacts(&contacts, &Point::origin(), 1.0, 1.0).is_err());
 }
@@ -174,7 +240,14 @@ fn the_grasp_serialises_as_the_http_contract_says() {
     let mesh = common::true_mesh("prim_box");
     let plan = plan(&mesh, &GraspOptions::default());
     let json = serde_json::to_value(&plan.grasp).unwrap();
-    for key in ["contacts", "quality", "force_closure", "center_of_mass", "torque_radius", "hand"] {
+    for key in [
+        "contacts",
+        "quality",
+        "force_closure",
+        "center_of_mass",
+        "torque_radius",
+        "hand",
+    ] {
         assert!(json.get(key).is_some(), "missing {key}");
     }
     assert_eq!(json["contacts"].as_array().unwrap().len(), 3);

@@ -59,8 +59,16 @@ pub fn circumcircle(a: &Point, b: &Point, c: &Point) -> Option<(Point, Real)> {
 
 /// Algorithm 2 for the triplet `[f0 (thumb), f1, f2]`; `rays` is the object's surface, used
 /// for the palm's distance and inside test. `None` for a collinear triplet.
-pub fn barrett_pose(contacts: &[Contact; 3], rays: &SurfaceRays, scratch: &mut Vec<Crossing>) -> Option<BarrettPose> {
-    let [f0, f1, f2] = [contacts[0].position, contacts[1].position, contacts[2].position];
+pub fn barrett_pose(
+    contacts: &[Contact; 3],
+    rays: &SurfaceRays,
+    scratch: &mut Vec<Crossing>,
+) -> Option<BarrettPose> {
+    let [f0, f1, f2] = [
+        contacts[0].position,
+        contacts[1].position,
+        contacts[2].position,
+    ];
     let n_t = (f1 - f0).cross(&(f2 - f0)).try_normalize(0.0)?;
     let (center, radius) = circumcircle(&f0, &f1, &f2)?;
     let (a, b) = (f1 - center, f2 - center);
@@ -70,14 +78,22 @@ pub fn barrett_pose(contacts: &[Contact; 3], rays: &SurfaceRays, scratch: &mut V
 
     let signed_distance = |p: &Point, scratch: &mut Vec<Crossing>| {
         let dist = rays.distance(p);
-        if rays.contains(p, scratch) { -dist } else { dist }
+        if rays.contains(p, scratch) {
+            -dist
+        } else {
+            dist
+        }
     };
     let p1 = center + n_t * d;
     let p2 = center - n_t * d;
     let s1 = signed_distance(&p1, scratch);
     let s2 = signed_distance(&p2, scratch);
     // Keep the pose farther from the model (and outside when one is).
-    let (position, approach, palm_clearance) = if s1 >= s2 { (p1, -n_t, s1) } else { (p2, n_t, s2) };
+    let (position, approach, palm_clearance) = if s1 >= s2 {
+        (p1, -n_t, s1)
+    } else {
+        (p2, n_t, s2)
+    };
 
     let z = approach;
     let towards_thumb = f0 - center;
@@ -101,10 +117,22 @@ mod tests {
 
     #[test]
     fn the_circumcircle_of_a_right_triangle_is_centred_on_its_hypotenuse() {
-        let (c, r) = circumcircle(&Point::new(0.0, 0.0, 1.0), &Point::new(2.0, 0.0, 1.0), &Point::new(0.0, 2.0, 1.0)).unwrap();
+        let (c, r) = circumcircle(
+            &Point::new(0.0, 0.0, 1.0),
+            &Point::new(2.0, 0.0, 1.0),
+            &Point::new(0.0, 2.0, 1.0),
+        )
+        .unwrap();
         assert!((c - Point::new(1.0, 1.0, 1.0)).norm() < 1e-12);
         assert!((r - 2f64.sqrt()).abs() < 1e-12);
-        assert!(circumcircle(&Point::origin(), &Point::new(1.0, 0.0, 0.0), &Point::new(2.0, 0.0, 0.0)).is_none());
+        assert!(
+            circumcircle(
+                &Point::origin(),
+                &Point::new(1.0, 0.0, 0.0),
+                &Point::new(2.0, 0.0, 0.0)
+            )
+            .is_none()
+        );
     }
 
     #[test]

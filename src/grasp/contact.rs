@@ -30,12 +30,18 @@ struct ContactJson {
 
 impl From<ContactJson> for Contact {
     fn from(c: ContactJson) -> Self {
-        Self { position: Point::from(c.position), normal: Vector::from(c.normal) }
+        Self {
+            position: Point::from(c.position),
+            normal: Vector::from(c.normal),
+        }
     }
 }
 
 impl From<Contact> for ContactJson {
     fn from(c: Contact) -> Self {
-        Self { position: c.position.coords.into(), normal: c.normal.into() }
+        Self {
+            position: c.position.coords.into(),
+            normal: c.normal.into(),
+        }
     }
 }

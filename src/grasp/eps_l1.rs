@@ -35,7 +35,10 @@ pub struct Quality {
 
 impl Quality {
     /// No force closure.
-    pub const NONE: Self = Self { eps: 0.0, force_closure: false };
+    pub const NONE: Self = Self {
+        eps: 0.0,
+        force_closure: false,
+    };
 }
 
 /// The tangent basis (t1, t2) of SPEC.md step 12 for an outward unit normal `n`.
@@ -52,7 +55,13 @@ pub fn tangent_basis(n: &Vector) -> (Vector, Vector) {
 }
 
 /// Appends the [`CONE_EDGES`] primitive wrenches of one contact to `out`.
-pub fn push_primitive_wrenches(contact: &Contact, center_of_mass: &Point, rho: Real, mu: Real, out: &mut Vec<Wrench>) {
+pub fn push_primitive_wrenches(
+    contact: &Contact,
+    center_of_mass: &Point,
+    rho: Real,
+    mu: Real,
+    out: &mut Vec<Wrench>,
+) {
     let n = contact.normal;
     let (t1, t2) = tangent_basis(&n);
     let arm = (contact.position - center_of_mass) / rho;
@@ -70,9 +79,16 @@ pub fn push_primitive_wrenches(contact: &Contact, center_of_mass: &Point, rho: R
 /// Coulomb friction coefficient (1 in the paper, section V-E). Normals need not be exactly
 /// unit length: they are normalised first. Two point contacts always give 0: their 16
 /// wrenches span at most 5 dimensions (no resistance to torque about the line through them).
-pub fn score_contacts(contacts: &[Contact], center_of_mass: &Point, rho: Real, mu: Real) -> Result<Quality, GraspError> {
+pub fn score_contacts(
+    contacts: &[Contact],
+    center_of_mass: &Point,
+    rho: Real,
+    mu: Real,
+) -> Result<Quality, GraspError> {
     if !CONTACTS.contains(&contacts.len()) {
-        return Err(GraspError::ContactCount { given: contacts.len() });
+        return Err(GraspError::ContactCount {
+            given: contacts.len(),
+        });
     }
     if !(rho.is_finite() && rho > 0.0) {
         return Err(GraspError::TorqueRadius { rho });
@@ -83,17 +99,27 @@ pub fn score_contacts(contacts: &[Contact], center_of_mass: &Point, rho: Real, m
     let mut normalised = [Contact::new(Point::origin(), Vector::zeros()); 5];
     for (i, c) in contacts.iter().enumerate() {
         let len = c.normal.norm();
-        if !(len.is_finite() && len > 0.0) || !c.position.iter().all(|x| x.is_finite()) {
+        if !(len.is_finite() && len > 0.0 && c.position.iter().all(|x| x.is_finite())) {
             return Err(GraspError::BadContact { index: i });
         }
         normalised[i] = Contact::new(c.position, c.normal / len);
     }
-    Ok(score_unit_contacts(&normalised[..contacts.len()], center_of_mass, rho, mu))
+    Ok(score_unit_contacts(
+        &normalised[..contacts.len()],
+        center_of_mass,
+        rho,
+        mu,
+    ))
 }
 
 /// [`score_contacts`] for contacts already known to be valid (unit normals, finite), as the
 /// sampler produces them.
-pub(crate) fn score_unit_contacts(contacts: &[Contact], center_of_mass: &Point, rho: Real, mu: Real) -> Quality {
+pub(crate) fn score_unit_contacts(
+    contacts: &[Contact],
+    center_of_mass: &Point,
+    rho: Real,
+    mu: Real,
+) -> Quality {
     let mut wrenches = Vec::with_capacity(contacts.len() * CONE_EDGES);
     for c in contacts {
         push_primitive_wrenches(c, center_of_mass, rho, mu, &mut wrenches);
@@ -107,20 +133,28 @@ pub fn eps_of_wrenches(wrenches: &[Wrench]) -> Quality {
         return Quality::NONE;
     }
     match origin_facet_distance(wrenches) {
-        HullDistance::Full { min_offset, .. } if min_offset > tolerance(wrenches) => {
-            Quality { eps: min_offset, force_closure: true }
-        }
+        HullDistance::Full { min_offset, .. } if min_offset > tolerance(wrenches) => Quality {
+            eps: min_offset,
+            force_closure: true,
+        },
         HullDistance::Full { .. } | HullDistance::Flat => Quality::NONE,
         HullDistance::NumericalFailure => {
             // Retry once on a copy jittered far below the 1e-9 agreement asked of eps.
             let jittered: Vec<Wrench> = wrenches
                 .iter()
                 .enumerate()
-                .map(|(i, w)| std::array::from_fn(|j| w[j] * (1.0 + 1e-12 * (((i * 7 + j * 13) % 17) as f64 - 8.0))))
+                .map(|(i, w)| {
+                    std::array::from_fn(|j| {
+                        w[j] * (1.0 + 1e-12 * (((i * 7 + j * 13) % 17) as f64 - 8.0))
+                    })
+                })
                 .collect();
             match origin_facet_distance(&jittered) {
                 HullDistance::Full { min_offset, .. } if min_offset > tolerance(wrenches) => {
-                    Quality { eps: min_offset, force_closure: true }
+                    Quality {
+                        eps: min_offset,
+                        force_closure: true,
+                    }
                 }
                 _ => Quality::NONE,
             }
@@ -134,7 +168,11 @@ mod tests {
 
     #[test]
     fn the_tangent_basis_is_orthonormal_and_right_handed() {
-        for n in [Vector::x(), Vector::new(0.3, -0.4, 0.866).normalize(), Vector::new(1.0, 1.0, 1.0).normalize()] {
+        for n in [
+            Vector::x(),
+            Vector::new(0.3, -0.4, 0.866).normalize(),
+            Vector::new(1.0, 1.0, 1.0).normalize(),
+        ] {
             let (t1, t2) = tangent_basis(&n);
             assert!((t1.norm() - 1.0).abs() < 1e-15 && (t2.norm() - 1.0).abs() < 1e-15);
             assert!(t1.dot(&n).abs() < 1e-15 && t2.dot(&n).abs() < 1e-15);
@@ -148,7 +186,10 @@ mod tests {
     #[test]
     fn a_wrong_number_of_contacts_is_an_error() {
         let c = Contact::new(Point::origin(), Vector::x());
-        assert!(matches!(score_contacts(&[c], &Point::origin(), 1.0, 1.0), Err(GraspError::ContactCount { given: 1 })));
+        assert!(matches!(
+            score_contacts(&[c], &Point::origin(), 1.0, 1.0),
+            Err(GraspError::ContactCount { given: 1 })
+        ));
         assert!(score_contacts(&[c; 6], &Point::origin(), 1.0, 1.0).is_err());
     }
 }

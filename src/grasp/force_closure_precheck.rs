@@ -36,10 +36,14 @@ pub fn certainly_not_force_closure(wrenches: &[Wrench]) -> bool {
             return false; // the origin is (nearly) in the hull: no certificate
         }
         // Support point in direction -x.
-        let (s, sx) = wrenches
-            .iter()
-            .map(|w| (w, dot(w, &x)))
-            .fold((&wrenches[0], f64::INFINITY), |b, c| if c.1 < b.1 { c } else { b });
+        let (s, sx) =
+            wrenches
+                .iter()
+                .map(|w| (w, dot(w, &x)))
+                .fold(
+                    (&wrenches[0], f64::INFINITY),
+                    |b, c| if c.1 < b.1 { c } else { b },
+                );
         // Every w has w · x ≥ s · x: when that is positive the half-space {w · x > 0}
         // holds the whole hull, and -x/|x| is the certificate.
         if sx > margin * norm {

@@ -71,7 +71,11 @@ pub struct SearchStats {
 impl SearchStats {
     /// Force-closure triplets per sample used (the paper: 75–80 % of 400, section V-E).
     pub fn force_closure_rate(&self) -> Real {
-        if self.samples_used == 0 { 0.0 } else { self.force_closure as Real / self.samples_used as Real }
+        if self.samples_used == 0 {
+            0.0
+        } else {
+            self.force_closure as Real / self.samples_used as Real
+        }
     }
 }
 

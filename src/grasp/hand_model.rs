@@ -70,7 +70,9 @@ pub fn hand_solids(pose: &BarrettPose, contacts: &[Contact; 3]) -> HandSolids {
         let tip = c.position + c.normal * (LINK_RADIUS + FINGERTIP_CLEARANCE);
         // Radial direction of the finger's plane: the tip's azimuth about the palm axis.
         let rel = tip - palm;
-        let radial = (rel - z * rel.dot(&z)).try_normalize(1e-12).unwrap_or_else(|| any_perpendicular(&z));
+        let radial = (rel - z * rel.dot(&z))
+            .try_normalize(1e-12)
+            .unwrap_or_else(|| any_perpendicular(&z));
         let knuckle = palm + radial * (AW + A1);
         // Planar coordinates (along radial, along z) of the tip relative to the knuckle.
         let to_tip = tip - knuckle;
@@ -92,11 +94,20 @@ pub fn hand_solids(pose: &BarrettPose, contacts: &[Contact; 3]) -> HandSolids {
         reachable[j] = dist <= A2 + A3;
         fingers[j] = [knuckle, elbow, tip];
     }
-    HandSolids { palm_surface: palm, approach: z, fingers, reachable }
+    HandSolids {
+        palm_surface: palm,
+        approach: z,
+        fingers,
+        reachable,
+    }
 }
 
 fn any_perpendicular(z: &Vector) -> Vector {
-    let a = if z.x.abs() < 0.9 { Vector::x() } else { Vector::y() };
+    let a = if z.x.abs() < 0.9 {
+        Vector::x()
+    } else {
+        Vector::y()
+    };
     z.cross(&a).normalize()
 }
 

@@ -20,9 +20,13 @@ mod search;
 mod triplet_sampling;
 mod wrench_hull;
 
-pub use barrett::{BarrettPose, PALM_DISTANCE_AT_ZERO, PALM_DISTANCE_SLOPE, barrett_pose, circumcircle};
+pub use barrett::{
+    BarrettPose, PALM_DISTANCE_AT_ZERO, PALM_DISTANCE_SLOPE, barrett_pose, circumcircle,
+};
 pub use contact::Contact;
-pub use eps_l1::{CONE_EDGES, Quality, eps_of_wrenches, push_primitive_wrenches, score_contacts, tangent_basis};
+pub use eps_l1::{
+    CONE_EDGES, Quality, eps_of_wrenches, push_primitive_wrenches, score_contacts, tangent_basis,
+};
 pub use error::GraspError;
 pub use force_closure_precheck::certainly_not_force_closure;
 pub use grasp_plan::{Grasp, GraspPlan, HandConfig, SearchStats};

@@ -26,7 +26,15 @@ impl<'a> ObjectFrame<'a> {
 
     /// With a centre of mass computed elsewhere (the planner has it already).
     pub fn with_center(mesh: &'a TriMesh, center_of_mass: Point) -> Self {
-        let rho = mesh.vertices.iter().map(|v| (v - center_of_mass).norm()).fold(0.0, Real::max);
-        Self { mesh, center_of_mass, rho }
+        let rho = mesh
+            .vertices
+            .iter()
+            .map(|v| (v - center_of_mass).norm())
+            .fold(0.0, Real::max);
+        Self {
+            mesh,
+            center_of_mass,
+            rho,
+        }
     }
 }

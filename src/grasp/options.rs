@@ -33,6 +33,12 @@ pub struct GraspOptions {
 
 impl Default for GraspOptions {
     fn default() -> Self {
-        Self { mu: 1.0, samples: 400, threshold: 0.15, seed: 0, hand: HandKind::Barrett }
+        Self {
+            mu: 1.0,
+            samples: 400,
+            threshold: 0.15,
+            seed: 0,
+            hand: HandKind::Barrett,
+        }
     }
 }

@@ -45,14 +45,28 @@ impl SurfaceRays {
         if mesh.faces.is_empty() {
             return Err(GraspError::EmptyMesh);
         }
-        if let Some(face) = mesh.faces.iter().position(|f| f.iter().any(|&v| v as usize >= mesh.vertices.len())) {
+        if let Some(face) = mesh
+            .faces
+            .iter()
+            .position(|f| f.iter().any(|&v| v as usize >= mesh.vertices.len()))
+        {
             return Err(GraspError::BadFace { face });
         }
-        let parry = ParryMesh::new(mesh.vertices.iter().map(to_parry).collect(), mesh.faces.clone())
-            .map_err(|e| GraspError::Bvh(e.to_string()))?;
-        let corners = (0..mesh.faces.len()).map(|f| mesh.triangle(f).map(|p| p.coords)).collect();
+        let parry = ParryMesh::new(
+            mesh.vertices.iter().map(to_parry).collect(),
+            mesh.faces.clone(),
+        )
+        .map_err(|e| GraspError::Bvh(e.to_string()))?;
+        let corners = (0..mesh.faces.len())
+            .map(|f| mesh.triangle(f).map(|p| p.coords))
+            .collect();
         let normals = (0..mesh.faces.len()).map(|f| mesh.face_normal(f)).collect();
-        Ok(Self { parry, corners, normals, t_eps: 1e-9 * mesh.bounding_box_diagonal().max(1e-300) })
+        Ok(Self {
+            parry,
+            corners,
+            normals,
+            t_eps: 1e-9 * mesh.bounding_box_diagonal().max(1e-300),
+        })
     }
 
     /// The outward unit normal of `face`.
@@ -66,9 +80,17 @@ impl SurfaceRays {
     /// report each face sharing it.
     pub fn crossings(&self, origin: &Point, dir: &Vector, out: &mut Vec<Crossing>) {
         let ray = Ray::new(to_parry(origin), PVector::new(dir.x, dir.y, dir.z));
-        for leaf in self.parry.bvh().leaves(|node| node.cast_ray(&ray, Real::MAX) < Real::MAX) {
+        for leaf in self
+            .parry
+            .bvh()
+            .leaves(|node| node.cast_ray(&ray, Real::MAX) < Real::MAX)
+        {
             if let Some(t) = self.intersect(leaf as usize, origin, dir) {
-                out.push(Crossing { t, face: leaf, outward: dir.dot(&self.normals[leaf as usize]) > 0.0 });
+                out.push(Crossing {
+                    t,
+                    face: leaf,
+                    outward: dir.dot(&self.normals[leaf as usize]) > 0.0,
+                });
             }
         }
     }
@@ -77,7 +99,13 @@ impl SurfaceRays {
     /// ignoring `skip` (the face the ray starts on). On a closed mesh the last crossing of a
     /// ray is always outward and nothing of the object lies beyond it. Ties in `t` go to the
     /// lower face index, so the answer does not depend on BVH order.
-    pub fn last_exit(&self, origin: &Point, dir: &Vector, skip: Option<u32>, scratch: &mut Vec<Crossing>) -> Option<Crossing> {
+    pub fn last_exit(
+        &self,
+        origin: &Point,
+        dir: &Vector,
+        skip: Option<u32>,
+        scratch: &mut Vec<Crossing>,
+    ) -> Option<Crossing> {
         scratch.clear();
         self.crossings(origin, dir, scratch);
         scratch
@@ -91,7 +119,11 @@ impl SurfaceRays {
     /// fixed, non-axis-aligned directions (one ray through an edge can miscount; three
     /// rarely all do).
     pub fn contains(&self, p: &Point, scratch: &mut Vec<Crossing>) -> bool {
-        const DIRS: [[Real; 3]; 3] = [[0.5773, 0.5774, 0.5771], [-0.7071, 0.0123, 0.7070], [0.0417, -0.8944, -0.4454]];
+        const DIRS: [[Real; 3]; 3] = [
+            [0.5773, 0.5774, 0.5771],
+            [-0.7013, 0.0123, 0.7128],
+            [0.0417, -0.8944, -0.4454],
+        ];
         let mut inside = 0;
         for d in DIRS {
             scratch.clear();

@@ -62,7 +62,9 @@ pub fn plan_grasp(
         return Err(GraspError::Friction { mu: options.mu });
     }
     if options.threshold.is_nan() {
-        return Err(GraspError::Threshold { threshold: options.threshold });
+        return Err(GraspError::Threshold {
+            threshold: options.threshold,
+        });
     }
     if options.samples == 0 {
         return Err(GraspError::NoSamples);
@@ -73,7 +75,10 @@ pub fn plan_grasp(
     if parts.is_empty() {
         return Err(GraspError::EmptyMesh);
     }
-    let part_rays = parts.iter().map(|p| SurfaceRays::new(p)).collect::<Result<Vec<_>, _>>()?;
+    let part_rays = parts
+        .iter()
+        .map(|p| SurfaceRays::new(p))
+        .collect::<Result<Vec<_>, _>>()?;
     let object_rays = match (options.hand, parts) {
         (HandKind::None, _) => None,
         (HandKind::Barrett, [only]) if std::ptr::eq(*only, object.mesh) => None, // reuse part 0
@@ -93,45 +98,64 @@ pub fn plan_grasp(
         let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
         rng.set_stream(i as u64);
         let mut scratch = Vec::new();
-        let contacts = sample_triplet(parts[part], &part_rays[part], options.mu, &mut rng, &mut scratch).ok();
+        let contacts = sample_triplet(
+            parts[part],
+            &part_rays[part],
+            options.mu,
+            &mut rng,
+            &mut scratch,
+        )
+        .ok();
         let quality = contacts.map_or(Quality::NONE, |c| {
             score_unit_contacts(&c, &object.center_of_mass, object.rho, options.mu)
         });
-        Some(Sample { part, contacts, quality })
+        Some(Sample {
+            part,
+            contacts,
+            quality,
+        })
     };
 
     // Hand configuration of a sample: (config, collision free), cached by sample index.
     let mut hands: Vec<Option<Option<HandConfig>>> = vec![None; options.samples];
-    let mut stats = SearchStats { samples_planned: options.samples, samples_per_part, ..SearchStats::default() };
-    let mut hand_of = |i: usize, contacts: &[Contact; 3], stats: &mut SearchStats| -> Option<HandConfig> {
-        if options.hand == HandKind::None {
-            return None;
-        }
-        if let Some(cached) = hands[i] {
-            return cached;
-        }
-        stats.hand_checks += 1;
-        let mut scratch = Vec::new();
-        let config = barrett_pose(contacts, collision_rays, &mut scratch).map(|pose| {
-            let solids = hand_solids(&pose, contacts);
-            let free = pose.palm_clearance > 0.0 && !collides(&solids, collision_rays, &mut scratch);
-            let q = pose.orientation.into_inner();
-            HandConfig {
-                kind: HandKind::Barrett,
-                position: pose.position.coords.into(),
-                orientation: [q.w, q.i, q.j, q.k],
-                spread: pose.spread,
-                extension: pose.extension,
-                collision_free: free,
-            }
-        });
-        if !config.is_some_and(|c| c.collision_free) {
-            stats.collision_rejections += 1;
-        }
-        hands[i] = Some(config);
-        config
+    let mut stats = SearchStats {
+        samples_planned: options.samples,
+        samples_per_part,
+        ..SearchStats::default()
     };
-    let feasible = |hand: &Option<HandConfig>| options.hand == HandKind::None || hand.is_some_and(|h| h.collision_free);
+    let mut hand_of =
+        |i: usize, contacts: &[Contact; 3], stats: &mut SearchStats| -> Option<HandConfig> {
+            if options.hand == HandKind::None {
+                return None;
+            }
+            if let Some(cached) = hands[i] {
+                return cached;
+            }
+            stats.hand_checks += 1;
+            let mut scratch = Vec::new();
+            let config = barrett_pose(contacts, collision_rays, &mut scratch).map(|pose| {
+                let solids = hand_solids(&pose, contacts);
+                let free =
+                    pose.palm_clearance > 0.0 && !collides(&solids, collision_rays, &mut scratch);
+                let q = pose.orientation.into_inner();
+                HandConfig {
+                    kind: HandKind::Barrett,
+                    position: pose.position.coords.into(),
+                    orientation: [q.w, q.i, q.j, q.k],
+                    spread: pose.spread,
+                    extension: pose.extension,
+                    collision_free: free,
+                }
+            });
+            if !config.is_some_and(|c| c.collision_free) {
+                stats.collision_rejections += 1;
+            }
+            hands[i] = Some(config);
+            config
+        };
+    let feasible = |hand: &Option<HandConfig>| {
+        options.hand == HandKind::None || hand.is_some_and(|h| h.collision_free)
+    };
 
     let mut samples: Vec<Sample> = Vec::with_capacity(options.samples);
     let mut chosen: Option<(usize, Option<HandConfig>)> = None;
@@ -140,13 +164,17 @@ pub fn plan_grasp(
         let block: Vec<Option<Sample>> = (start..end).into_par_iter().map(score).collect();
         for s in block {
             let Some(s) = s else {
-                return Err(GraspError::Cancelled { sampled: samples.len() });
+                return Err(GraspError::Cancelled {
+                    sampled: samples.len(),
+                });
             };
             samples.push(s);
         }
-        for i in start..end {
-            let s = samples[i];
-            if let (Some(contacts), true) = (s.contacts, s.quality.force_closure && s.quality.eps >= options.threshold) {
+        for (i, &s) in samples.iter().enumerate().skip(start) {
+            if let (Some(contacts), true) = (
+                s.contacts,
+                s.quality.force_closure && s.quality.eps >= options.threshold,
+            ) {
                 let hand = hand_of(i, &contacts, &mut stats);
                 if feasible(&hand) {
                     chosen = Some((i, hand));
@@ -160,10 +188,20 @@ pub fn plan_grasp(
     let used = chosen.map_or(options.samples, |(i, _)| i + 1);
     if chosen.is_none() {
         // Best force-closure sample with a feasible hand; else the best overall.
-        let mut order: Vec<usize> = (0..used).filter(|&i| samples[i].quality.force_closure).collect();
-        order.sort_by(|&a, &b| samples[b].quality.eps.total_cmp(&samples[a].quality.eps).then(a.cmp(&b)));
+        let mut order: Vec<usize> = (0..used)
+            .filter(|&i| samples[i].quality.force_closure)
+            .collect();
+        order.sort_by(|&a, &b| {
+            samples[b]
+                .quality
+                .eps
+                .total_cmp(&samples[a].quality.eps)
+                .then(a.cmp(&b))
+        });
         for &i in &order {
-            let Some(contacts) = samples[i].contacts else { continue };
+            let Some(contacts) = samples[i].contacts else {
+                continue;
+            };
             let hand = hand_of(i, &contacts, &mut stats);
             if feasible(&hand) {
                 chosen = Some((i, hand));
@@ -171,11 +209,16 @@ pub fn plan_grasp(
             }
         }
         if chosen.is_none() {
-            let best = order.first().copied().or_else(|| (0..used).find(|&i| samples[i].contacts.is_some()));
+            let best = order
+                .first()
+                .copied()
+                .or_else(|| (0..used).find(|&i| samples[i].contacts.is_some()));
             let Some(i) = best else {
                 return Err(GraspError::NoTriplet { sampled: used });
             };
-            let contacts = samples[i].contacts.ok_or(GraspError::NoTriplet { sampled: used })?;
+            let contacts = samples[i]
+                .contacts
+                .ok_or(GraspError::NoTriplet { sampled: used })?;
             chosen = Some((i, hand_of(i, &contacts, &mut stats)));
         }
     }
@@ -184,8 +227,14 @@ pub fn plan_grasp(
     let contacts = s.contacts.ok_or(GraspError::NoTriplet { sampled: used })?;
 
     stats.samples_used = used;
-    stats.triplets = samples[..used].iter().filter(|s| s.contacts.is_some()).count();
-    stats.force_closure = samples[..used].iter().filter(|s| s.quality.force_closure).count();
+    stats.triplets = samples[..used]
+        .iter()
+        .filter(|s| s.contacts.is_some())
+        .count();
+    stats.force_closure = samples[..used]
+        .iter()
+        .filter(|s| s.quality.force_closure)
+        .count();
     stats.chosen_sample = index;
     stats.chosen_part = s.part;
     Ok(GraspPlan {
@@ -205,16 +254,23 @@ pub fn plan_grasp(
 /// positive size gets at least one sample when N allows).
 fn share(n: usize, sizes: &[Real]) -> Vec<usize> {
     let total: Real = sizes.iter().map(|s| s.max(0.0)).sum();
-    if !(total > 0.0) {
+    if total.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         let mut out = vec![0; sizes.len()];
         out[0] = n;
         return out;
     }
-    let exact: Vec<Real> = sizes.iter().map(|s| n as Real * s.max(0.0) / total).collect();
+    let exact: Vec<Real> = sizes
+        .iter()
+        .map(|s| n as Real * s.max(0.0) / total)
+        .collect();
     let mut out: Vec<usize> = exact.iter().map(|e| e.floor() as usize).collect();
     let mut rest = n - out.iter().sum::<usize>();
     let mut order: Vec<usize> = (0..sizes.len()).collect();
-    order.sort_by(|&a, &b| (exact[b] - exact[b].floor()).total_cmp(&(exact[a] - exact[a].floor())).then(a.cmp(&b)));
+    order.sort_by(|&a, &b| {
+        (exact[b] - exact[b].floor())
+            .total_cmp(&(exact[a] - exact[a].floor()))
+            .then(a.cmp(&b))
+    });
     for &i in order.iter().cycle().take(sizes.len() * 2) {
         if rest == 0 {
             break;

@@ -70,16 +70,22 @@ pub fn sample_triplet<R: Rng>(
     if d1.dot(&inward) <= 0.0 {
         return Err(SampleFailure::RayLeavesAtOnce);
     }
-    let exit2 = rays.last_exit(&f1, &d1, Some(r as u32), scratch).ok_or(SampleFailure::NoSecondFinger)?;
+    let exit2 = rays
+        .last_exit(&f1, &d1, Some(r as u32), scratch)
+        .ok_or(SampleFailure::NoSecondFinger)?;
     let f2 = f1 + d1 * exit2.t;
 
     // r2 ⟂ f1f2 from the midpoint, uniform in direction around the segment.
     let mid = Point::from((f1.coords + f2.coords) / 2.0);
-    let along = (f2 - f1).try_normalize(0.0).ok_or(SampleFailure::NoSecondFinger)?;
+    let along = (f2 - f1)
+        .try_normalize(0.0)
+        .ok_or(SampleFailure::NoSecondFinger)?;
     let (b1, b2) = tangent_basis(&along);
     let psi = rng.random_range(0.0..std::f64::consts::TAU);
     let d2 = psi.cos() * b1 + psi.sin() * b2;
-    let exit0 = rays.last_exit(&mid, &d2, None, scratch).ok_or(SampleFailure::NoThumb)?;
+    let exit0 = rays
+        .last_exit(&mid, &d2, None, scratch)
+        .ok_or(SampleFailure::NoThumb)?;
     let f0 = mid + d2 * exit0.t;
 
     Ok([
@@ -88,4 +94,3 @@ pub fn sample_triplet<R: Rng>(
         Contact::new(f2, rays.normal(exit2.face)),
     ])
 }
-

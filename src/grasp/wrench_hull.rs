@@ -51,6 +51,8 @@ struct Facet {
     neighbours: [u32; DIM],
     /// Points strictly above this facet and assigned to it.
     outside: u64,
+    /// The farthest of them and its distance (meaningful when `outside != 0`).
+    furthest: (u8, f64),
     alive: bool,
     visited: u32,
 }
@@ -61,11 +63,18 @@ struct Workspace {
     facets: Vec<Facet>,
     visible: Vec<u32>,
     stack: Vec<u32>,
+    /// Facets that were given outside points, to grow from (stale entries are skipped).
+    pending: Vec<u32>,
     horizon: Vec<(u32, usize)>,
     new_facets: Vec<u32>,
-    ridges: Vec<(u32, u32, usize)>,
+    /// Open-addressing table matching ridges through the apex: (stamp, key, facet, slot).
+    ridge_table: Vec<(u32, u64, u32, u8)>,
+    ridge_stamp: u32,
     epoch: u32,
 }
+
+/// Slots of the ridge table (a power of two, well above the ridges of one step).
+const RIDGE_TABLE: usize = 1024;
 
 thread_local! {
     static WORKSPACE: RefCell<Workspace> = RefCell::new(Workspace::default());
@@ -141,7 +150,11 @@ fn hyperplane(points: &[Wrench], vertices: &[u8; DIM], tol: f64) -> Option<(Wren
     }
     n.iter_mut().for_each(|c| *c /= len);
     // The mean over the vertices is a slightly better offset than any single one.
-    let offset = vertices.iter().map(|&v| dot(&n, &points[v as usize])).sum::<f64>() / DIM as f64;
+    let offset = vertices
+        .iter()
+        .map(|&v| dot(&n, &points[v as usize]))
+        .sum::<f64>()
+        / DIM as f64;
     Some((n, offset))
 }
 
@@ -191,7 +204,7 @@ fn initial_simplex(points: &[Wrench], tol: f64) -> Option<[u8; DIM + 1]> {
     if add(&mut basis, sub(&points[b], &origin)) <= tol {
         return None;
     }
-    for slot in 2..=DIM {
+    for slot in chosen.iter_mut().skip(2) {
         let residual = |p: &Wrench| {
             let mut r = sub(p, &origin);
             for q in &basis {
@@ -206,7 +219,7 @@ fn initial_simplex(points: &[Wrench], tol: f64) -> Option<[u8; DIM + 1]> {
         if add(&mut basis, sub(&points[best], &origin)) <= tol {
             return None;
         }
-        chosen[slot] = best as u8;
+        *slot = best as u8;
     }
     Some(chosen)
 }
@@ -221,7 +234,10 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
     };
     let mut interior = [0.0; DIM];
     for &v in &simplex {
-        interior.iter_mut().zip(&points[v as usize]).for_each(|(c, p)| *c += p / (DIM + 1) as f64);
+        interior
+            .iter_mut()
+            .zip(&points[v as usize])
+            .for_each(|(c, p)| *c += p / (DIM + 1) as f64);
     }
 
     ws.facets.clear();
@@ -245,33 +261,47 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
             normal.iter_mut().for_each(|c| *c = -*c);
             offset = -offset;
         }
-        ws.facets.push(Facet { vertices, normal, offset, neighbours, outside: 0, alive: true, visited: 0 });
+        ws.facets.push(Facet {
+            vertices,
+            normal,
+            offset,
+            neighbours,
+            outside: 0,
+            furthest: (0, 0.0),
+            alive: true,
+            visited: 0,
+        });
     }
 
-    // Outside sets: each point goes to the facet it is farthest above.
+    // Outside sets: each point goes to a facet it is above.
     let in_simplex = simplex.iter().fold(0u64, |m, &v| m | 1 << v);
-    let all: u64 = if points.len() == 64 { u64::MAX } else { (1u64 << points.len()) - 1 };
-    assign(points, &mut ws.facets, all & !in_simplex, &(0..=DIM as u32).collect::<Vec<_>>(), tol);
+    let all: u64 = if points.len() == 64 {
+        u64::MAX
+    } else {
+        (1u64 << points.len()) - 1
+    };
+    ws.pending.clear();
+    assign(
+        points,
+        &mut ws.facets,
+        &mut ws.pending,
+        all & !in_simplex,
+        &(0..=DIM as u32).collect::<Vec<_>>(),
+        tol,
+    );
 
     loop {
-        // The live facet with a non-empty outside set and the farthest point overall is the
-        // next to grow: farthest-first keeps new facets well shaped.
-        let mut pick: Option<(u32, usize, f64)> = None;
-        for (fi, f) in ws.facets.iter().enumerate() {
-            if !f.alive || f.outside == 0 {
-                continue;
-            }
-            let mut bits = f.outside;
-            while bits != 0 {
-                let p = bits.trailing_zeros() as usize;
-                bits &= bits - 1;
-                let d = dot(&f.normal, &points[p]) - f.offset;
-                if pick.is_none_or(|(_, _, best)| d > best) {
-                    pick = Some((fi as u32, p, d));
-                }
+        // Quickhull: take a live facet with a non-empty outside set and grow the hull to its
+        // farthest point (farthest-first keeps new facets well shaped).
+        let mut pick = None;
+        while let Some(fi) = ws.pending.pop() {
+            let f = &ws.facets[fi as usize];
+            if f.alive && f.outside != 0 {
+                pick = Some((fi, f.furthest.0 as usize));
+                break;
             }
         }
-        let Some((start, apex, _)) = pick else { break };
+        let Some((start, apex)) = pick else { break };
         let apex_point = points[apex];
 
         // Visible facets: a connected region grown from `start` (connectivity guards against
@@ -309,7 +339,15 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
         orphaned &= !(1u64 << apex);
 
         ws.new_facets.clear();
-        ws.ridges.clear();
+        if ws.ridge_table.len() != RIDGE_TABLE {
+            ws.ridge_table = vec![(0, 0, 0, 0); RIDGE_TABLE];
+        }
+        ws.ridge_stamp = ws.ridge_stamp.wrapping_add(1);
+        if ws.ridge_stamp == 0 {
+            ws.ridge_table.iter_mut().for_each(|e| e.0 = 0);
+            ws.ridge_stamp = 1;
+        }
+        let stamp = ws.ridge_stamp;
         let horizon = std::mem::take(&mut ws.horizon);
         for &(fi, k) in &horizon {
             let f = &ws.facets[fi as usize];
@@ -319,7 +357,17 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
             }
             let mut vertices = f.vertices;
             vertices[k] = apex as u8;
-            let Some((mut normal, mut offset)) = hyperplane(points, &vertices, tol) else {
+            let derived = cone_facet_plane(
+                points,
+                &vertices,
+                &f.normal,
+                &ws.facets[across as usize].normal,
+                k,
+                tol,
+            );
+            let Some((mut normal, mut offset)) =
+                derived.or_else(|| hyperplane(points, &vertices, tol))
+            else {
                 ws.horizon = horizon;
                 return HullDistance::NumericalFailure;
             };
@@ -335,78 +383,171 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
             if let Some(slot) = other.neighbours.iter().position(|&x| x == fi) {
                 other.neighbours[slot] = id;
             }
-            ws.facets.push(Facet { vertices, normal, offset, neighbours, outside: 0, alive: true, visited: 0 });
+            ws.facets.push(Facet {
+                vertices,
+                normal,
+                offset,
+                neighbours,
+                outside: 0,
+                furthest: (0, 0.0),
+                alive: true,
+                visited: 0,
+            });
             ws.new_facets.push(id);
-            // Ridges through the apex: the new facet minus one of its other vertices.
-            for j in 0..DIM {
-                if j != k {
-                    ws.ridges.push((ridge_key(&vertices, j, k), id, j));
+            // Ridges through the apex: the new facet minus one of its other vertices. Two new
+            // facets sharing one are neighbours; the key is the ridge's vertex set as a mask.
+            let mask = vertices.iter().fold(0u64, |m, &v| m | 1 << v);
+            for (j, &dropped) in vertices.iter().enumerate() {
+                if j == k {
+                    continue;
+                }
+                let key = mask & !(1u64 << dropped);
+                let mut h =
+                    (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 54) as usize & (RIDGE_TABLE - 1);
+                loop {
+                    let entry = ws.ridge_table[h];
+                    if entry.0 != stamp {
+                        ws.ridge_table[h] = (stamp, key, id, j as u8);
+                        break;
+                    }
+                    if entry.1 == key {
+                        let (other, other_slot) = (entry.2, entry.3 as usize);
+                        ws.facets[id as usize].neighbours[j] = other;
+                        ws.facets[other as usize].neighbours[other_slot] = id;
+                        // Leave the entry: a third facet on one ridge is caught below.
+                        break;
+                    }
+                    h = (h + 1) & (RIDGE_TABLE - 1);
                 }
             }
         }
         ws.horizon = horizon;
-        // Two new facets sharing a ridge through the apex are neighbours.
-        ws.ridges.sort_unstable_by_key(|r| r.0);
-        for pair in ws.ridges.chunks(2) {
-            let [(ka, fa, ja), (kb, fb, jb)] = pair else {
-                return HullDistance::NumericalFailure;
-            };
-            if ka != kb {
-                return HullDistance::NumericalFailure;
-            }
-            ws.facets[*fa as usize].neighbours[*ja] = *fb;
-            ws.facets[*fb as usize].neighbours[*jb] = *fa;
+        if ws
+            .new_facets
+            .iter()
+            .any(|&f| ws.facets[f as usize].neighbours.contains(&u32::MAX))
+        {
+            return HullDistance::NumericalFailure;
         }
         for &fi in &ws.visible {
             ws.facets[fi as usize].alive = false;
             ws.facets[fi as usize].outside = 0;
         }
         let new_facets = std::mem::take(&mut ws.new_facets);
-        assign(points, &mut ws.facets, orphaned, &new_facets, tol);
+        assign(
+            points,
+            &mut ws.facets,
+            &mut ws.pending,
+            orphaned,
+            &new_facets,
+            tol,
+        );
         ws.new_facets = new_facets;
     }
 
-    let mut min_offset = f64::INFINITY;
+    // Hyperplanes derived from their neighbours' carry a little rounding: recompute from
+    // the vertices those that could be the nearest, and take the minimum of those.
+    let mut approx_min = f64::INFINITY;
     let mut facets = 0;
     for f in ws.facets.iter().filter(|f| f.alive) {
-        min_offset = min_offset.min(f.offset);
+        approx_min = approx_min.min(f.offset);
         facets += 1;
+    }
+    let mut min_offset = f64::INFINITY;
+    for f in ws
+        .facets
+        .iter()
+        .filter(|f| f.alive && f.offset <= approx_min + RECHECK_BAND * (1.0 + approx_min.abs()))
+    {
+        let offset = match hyperplane(points, &f.vertices, tol) {
+            Some((mut normal, mut offset)) => {
+                if dot(&normal, &interior) > offset {
+                    normal.iter_mut().for_each(|c| *c = -*c);
+                    offset = -offset;
+                }
+                offset
+            }
+            None => f.offset,
+        };
+        min_offset = min_offset.min(offset);
     }
     HullDistance::Full { min_offset, facets }
 }
 
-/// The vertices of facet `vertices` other than slots `skip` and `apex_slot`, sorted and
-/// packed: equal keys are the same ridge through the apex.
-fn ridge_key(vertices: &[u8; DIM], skip: usize, apex_slot: usize) -> u32 {
-    let mut rest = [0u8; DIM - 2];
-    let mut n = 0;
-    for (j, &v) in vertices.iter().enumerate() {
-        if j != skip && j != apex_slot {
-            rest[n] = v;
-            n += 1;
-        }
+/// Facets whose derived offset is this close to the smallest are recomputed exactly.
+const RECHECK_BAND: f64 = 1e-6;
+
+/// The hyperplane of a new facet (a horizon ridge plus the apex) from the two facets that
+/// met at the ridge: the ridge's directions are orthogonal to both of their normals `nf`
+/// and `ng`, so the new normal lies in span(nf, ng) and is orthogonal to apex − ridge:
+/// n ∝ (ng · d) nf − (nf · d) ng. A few dozen flops instead of an elimination. `None` when
+/// the two normals are (nearly) parallel (a flat ridge between coplanar facets) or the
+/// result does not fit apex and ridge to `tol / 8`; the caller then eliminates. Drift is
+/// bounded: the facets that decide eps are recomputed from their vertices at the end.
+fn cone_facet_plane(
+    points: &[Wrench],
+    vertices: &[u8; DIM],
+    nf: &Wrench,
+    ng: &Wrench,
+    apex_slot: usize,
+    tol: f64,
+) -> Option<(Wrench, f64)> {
+    let cos = dot(nf, ng);
+    if 1.0 - cos.abs() < 1e-6 {
+        return None;
     }
-    rest.sort_unstable();
-    u32::from_le_bytes(rest)
+    let apex = &points[vertices[apex_slot] as usize];
+    let on_ridge = &points[vertices[(apex_slot + 1) % DIM] as usize];
+    let d = sub(apex, on_ridge);
+    let (a, b) = (dot(ng, &d), dot(nf, &d));
+    let mut n: Wrench = std::array::from_fn(|i| a * nf[i] - b * ng[i]);
+    let len = dot(&n, &n).sqrt();
+    if !(len.is_finite() && len > 0.0) {
+        return None;
+    }
+    n.iter_mut().for_each(|c| *c /= len);
+    // The apex and the ridge are on the plane by construction; their two offsets differ only
+    // by rounding in n, which this checks against `tol / 8`.
+    let (at_apex, at_ridge) = (dot(&n, apex), dot(&n, on_ridge));
+    if (at_apex - at_ridge).abs() > tol / 8.0 {
+        return None;
+    }
+    Some((n, 0.5 * (at_apex + at_ridge)))
 }
 
-/// Gives each point of `mask` to the facet of `candidates` it lies farthest above; points
+/// Gives each point of `mask` to the first facet of `candidates` it lies above; points
 /// above none (inside or on the hull) are dropped for good.
-fn assign(points: &[Wrench], facets: &mut [Facet], mask: u64, candidates: &[u32], tol: f64) {
+fn assign(
+    points: &[Wrench],
+    facets: &mut [Facet],
+    pending: &mut Vec<u32>,
+    mask: u64,
+    candidates: &[u32],
+    tol: f64,
+) {
     let mut bits = mask;
     while bits != 0 {
         let p = bits.trailing_zeros() as usize;
         bits &= bits - 1;
+        // Any facet the point is above will do (Quickhull's rule); the first keeps it cheap.
         let mut best: Option<(u32, f64)> = None;
         for &fi in candidates {
             let f = &facets[fi as usize];
             let d = dot(&f.normal, &points[p]) - f.offset;
-            if d > tol && best.is_none_or(|(_, b)| d > b) {
+            if d > tol {
                 best = Some((fi, d));
+                break;
             }
         }
-        if let Some((fi, _)) = best {
-            facets[fi as usize].outside |= 1 << p;
+        if let Some((fi, d)) = best {
+            let f = &mut facets[fi as usize];
+            if f.outside == 0 {
+                pending.push(fi);
+                f.furthest = (p as u8, d);
+            } else if d > f.furthest.1 {
+                f.furthest = (p as u8, d);
+            }
+            f.outside |= 1 << p;
         }
     }
 }
@@ -429,7 +570,8 @@ mod tests {
 
     #[test]
     fn the_cross_polytope_has_64_facets_at_distance_one_over_root_six() {
-        let HullDistance::Full { min_offset, facets } = origin_facet_distance(&cross_polytope(2.0)) else {
+        let HullDistance::Full { min_offset, facets } = origin_facet_distance(&cross_polytope(2.0))
+        else {
             panic!("not full-dimensional");
         };
         assert_eq!(facets, 64);
@@ -438,8 +580,9 @@ mod tests {
 
     #[test]
     fn the_hypercube_is_triangulated_and_its_facets_are_at_half_the_side() {
-        let points: Vec<Wrench> =
-            (0..64).map(|b: u32| std::array::from_fn(|i| if b >> i & 1 == 1 { 0.5 } else { -0.5 })).collect();
+        let points: Vec<Wrench> = (0..64)
+            .map(|b: u32| std::array::from_fn(|i| if b >> i & 1 == 1 { 0.5 } else { -0.5 }))
+            .collect();
         let HullDistance::Full { min_offset, .. } = origin_facet_distance(&points) else {
             panic!("not full-dimensional");
         };
@@ -448,17 +591,33 @@ mod tests {
 
     #[test]
     fn points_in_a_hyperplane_are_flat() {
-        let points: Vec<Wrench> = (0..20).map(|i| [i as f64, (i * i) as f64, 1.0, (i % 3) as f64, (i % 5) as f64, 0.0]).collect();
+        let points: Vec<Wrench> = (0..20)
+            .map(|i| {
+                [
+                    i as f64,
+                    (i * i) as f64,
+                    1.0,
+                    (i % 3) as f64,
+                    (i % 5) as f64,
+                    0.0,
+                ]
+            })
+            .collect();
         assert_eq!(origin_facet_distance(&points), HullDistance::Flat);
     }
 
     #[test]
     fn an_origin_outside_gives_a_negative_offset() {
-        let points: Vec<Wrench> = cross_polytope(1.0).into_iter().map(|mut p| {
-            p[0] += 3.0;
-            p
-        }).collect();
-        let HullDistance::Full { min_offset, .. } = origin_facet_distance(&points) else { panic!() };
+        let points: Vec<Wrench> = cross_polytope(1.0)
+            .into_iter()
+            .map(|mut p| {
+                p[0] += 3.0;
+                p
+            })
+            .collect();
+        let HullDistance::Full { min_offset, .. } = origin_facet_distance(&points) else {
+            panic!()
+        };
         assert!(min_offset < 0.0);
     }
 }

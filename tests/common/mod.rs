@@ -17,7 +17,8 @@ pub fn data_dir() -> PathBuf {
 pub fn index() -> &'static Value {
     static INDEX: OnceLock<Value> = OnceLock::new();
     INDEX.get_or_init(|| {
-        let text = std::fs::read_to_string(data_dir().join("index.json")).expect("tests/data/index.json");
+        let text =
+            std::fs::read_to_string(data_dir().join("index.json")).expect("tests/data/index.json");
         serde_json::from_str(&text).expect("index.json is JSON")
     })
 }
@@ -34,12 +35,20 @@ pub fn rescans() -> &'static [Value] {
 
 /// The ground-truth record of object `id`.
 pub fn object(id: &str) -> &'static Value {
-    objects().iter().find(|o| o["id"] == id).unwrap_or_else(|| panic!("no object {id}"))
+    objects()
+        .iter()
+        .find(|o| o["id"] == id)
+        .unwrap_or_else(|| panic!("no object {id}"))
 }
 
 /// A JSON array of numbers as a `Vec<f64>`.
 pub fn numbers(value: &Value) -> Vec<f64> {
-    value.as_array().expect("array").iter().map(|v| v.as_f64().expect("number")).collect()
+    value
+        .as_array()
+        .expect("array")
+        .iter()
+        .map(|v| v.as_f64().expect("number"))
+        .collect()
 }
 
 /// A JSON `[x, y, z]` as a point.
@@ -64,7 +73,11 @@ pub fn true_mesh(id: &str) -> TriMesh {
             _ => {}
         }
     }
-    let numbers = |line: &str| line.split_whitespace().map(|w| w.parse::<f64>().unwrap()).collect::<Vec<_>>();
+    let numbers = |line: &str| {
+        line.split_whitespace()
+            .map(|w| w.parse::<f64>().unwrap())
+            .collect::<Vec<_>>()
+    };
     let vertices = (0..n_vertices)
         .map(|_| {
             let v = numbers(lines.next().unwrap());
