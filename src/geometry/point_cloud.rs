@@ -33,39 +33,49 @@ impl PointCloud {
     /// depth cameras mark missing returns with NaN). A normal that is non-finite or of zero
     /// length invalidates the normals of the whole cloud: they are then discarded, as a
     /// partial set of normals is of no use to later stages.
-    pub fn new(raw_points: Vec<Point>, raw_normals: Option<Vec<Vector>>) -> Result<Self, CloudError> {
-        if let Some(normals) = &raw_normals {
-            if normals.len() != raw_points.len() {
-                return Err(CloudError::NormalCountMismatch {
-                    points: raw_points.len(),
-                    normals: normals.len(),
-                });
-            }
+    pub fn new(
+        raw_points: Vec<Point>,
+        raw_normals: Option<Vec<Vector>>,
+    ) -> Result<Self, CloudError> {
+        if let Some(normals) = &raw_normals
+            && normals.len() != raw_points.len()
+        {
+            return Err(CloudError::NormalCountMismatch {
+                points: raw_points.len(),
+                normals: normals.len(),
+            });
         }
         let finite = |p: &Point| p.iter().all(|c| c.is_finite());
-        let dropped_non_finite = raw_points.iter().filter(|p| !finite(p)).count();
-        let (points, normals) = match raw_normals {
-            None => (raw_points.into_iter().filter(finite).collect::<Vec<_>>(), None),
-            Some(normals) => {
-                let (points, normals): (Vec<Point>, Vec<Vector>) = raw_points
-                    .into_iter()
-                    .zip(normals)
-                    .filter(|(p, _)| finite(p))
-                    .unzip();
-                let normals: Option<Vec<Vector>> = normals
-                    .into_iter()
-                    .map(|n| {
-                        let len = n.norm();
-                        (len.is_finite() && len > 1e-12).then(|| n / len)
-                    })
-                    .collect();
-                (points, normals)
+        let raw_len = raw_points.len();
+        // One pass: keep the finite points and, while every normal is usable, their normals.
+        let mut points = Vec::with_capacity(raw_points.len());
+        let mut normals = raw_normals.as_ref().map(|n| Vec::with_capacity(n.len()));
+        for (i, p) in raw_points.into_iter().enumerate() {
+            if !finite(&p) {
+                continue;
             }
-        };
-        if points.is_empty() {
-            return Err(CloudError::Empty { dropped: dropped_non_finite });
+            points.push(p);
+            if let (Some(kept), Some(raw)) = (normals.as_mut(), raw_normals.as_ref()) {
+                let n = raw[i];
+                let len = n.norm();
+                if len.is_finite() && len > 1e-12 {
+                    kept.push(n / len);
+                } else {
+                    normals = None;
+                }
+            }
         }
-        Ok(Self { points, normals, dropped_non_finite })
+        let dropped_non_finite = raw_len - points.len();
+        if points.is_empty() {
+            return Err(CloudError::Empty {
+                dropped: dropped_non_finite,
+            });
+        }
+        Ok(Self {
+            points,
+            normals,
+            dropped_non_finite,
+        })
     }
 
     /// The points, metres.
@@ -101,7 +111,10 @@ impl PointCloud {
         assert!(!indices.is_empty(), "select needs at least one index");
         Self {
             points: indices.iter().map(|&i| self.points[i]).collect(),
-            normals: self.normals.as_ref().map(|n| indices.iter().map(|&i| n[i]).collect()),
+            normals: self
+                .normals
+                .as_ref()
+                .map(|n| indices.iter().map(|&i| n[i]).collect()),
             dropped_non_finite: self.dropped_non_finite,
         }
     }
@@ -114,7 +127,7 @@ impl PointCloud {
 }
 
 /// The axis-aligned bounding box of a non-empty slice of points: (min, max).
-pub(crate) fn bounding_box(points: &[Point]) -> (Point, Point) {
+pub fn bounding_box(points: &[Point]) -> (Point, Point) {
     let mut lo = points[0];
     let mut hi = points[0];
     for p in points {
@@ -144,7 +157,10 @@ mod tests {
     #[test]
     fn an_all_nan_cloud_is_empty() {
         let raw = vec![Point::new(Real::NAN, 0.0, 0.0); 3];
-        assert_eq!(PointCloud::new(raw, None), Err(CloudError::Empty { dropped: 3 }));
+        assert_eq!(
+            PointCloud::new(raw, None),
+            Err(CloudError::Empty { dropped: 3 })
+        );
     }
 
     #[test]
