@@ -73,7 +73,7 @@ struct Workspace {
     epoch: u32,
 }
 
-/// Slots of the ridge table (a power of two, well above the ridges of one step).
+/// Smallest size of the ridge table (a power of two; it grows to stay at most half full).
 const RIDGE_TABLE: usize = 1024;
 
 thread_local! {
@@ -290,7 +290,9 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
         tol,
     );
 
-    loop {
+    // Each step inserts one point for good, so there are at most `points.len()` steps; the
+    // cap turns any bookkeeping bug into a typed failure instead of a hang.
+    for _ in 0..=points.len() {
         // Quickhull: take a live facet with a non-empty outside set and grow the hull to its
         // farthest point (farthest-first keeps new facets well shaped).
         let mut pick = None;
@@ -301,7 +303,9 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
                 break;
             }
         }
-        let Some((start, apex)) = pick else { break };
+        let Some((start, apex)) = pick else {
+            return finish(points, ws, &interior, tol);
+        };
         let apex_point = points[apex];
 
         // Visible facets: a connected region grown from `start` (connectivity guards against
@@ -339,8 +343,11 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
         orphaned &= !(1u64 << apex);
 
         ws.new_facets.clear();
-        if ws.ridge_table.len() != RIDGE_TABLE {
-            ws.ridge_table = vec![(0, 0, 0, 0); RIDGE_TABLE];
+        // At most half full, so that probing always ends (five ridges per new facet).
+        let needed = (10 * ws.horizon.len()).next_power_of_two().max(RIDGE_TABLE);
+        if ws.ridge_table.len() < needed {
+            ws.ridge_table = vec![(0, 0, 0, 0); needed];
+            ws.ridge_stamp = 0;
         }
         ws.ridge_stamp = ws.ridge_stamp.wrapping_add(1);
         if ws.ridge_stamp == 0 {
@@ -402,8 +409,8 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
                     continue;
                 }
                 let key = mask & !(1u64 << dropped);
-                let mut h =
-                    (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 54) as usize & (RIDGE_TABLE - 1);
+                let table_mask = ws.ridge_table.len() - 1;
+                let mut h = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) as usize & table_mask;
                 loop {
                     let entry = ws.ridge_table[h];
                     if entry.0 != stamp {
@@ -417,7 +424,7 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
                         // Leave the entry: a third facet on one ridge is caught below.
                         break;
                     }
-                    h = (h + 1) & (RIDGE_TABLE - 1);
+                    h = (h + 1) & table_mask;
                 }
             }
         }
@@ -445,6 +452,11 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
         ws.new_facets = new_facets;
     }
 
+    HullDistance::NumericalFailure
+}
+
+/// The answer from a finished hull.
+fn finish(points: &[Wrench], ws: &Workspace, interior: &Wrench, tol: f64) -> HullDistance {
     // Hyperplanes derived from their neighbours' carry a little rounding: recompute from
     // the vertices those that could be the nearest, and take the minimum of those.
     let mut approx_min = f64::INFINITY;
@@ -461,7 +473,7 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
     {
         let offset = match hyperplane(points, &f.vertices, tol) {
             Some((mut normal, mut offset)) => {
-                if dot(&normal, &interior) > offset {
+                if dot(&normal, interior) > offset {
                     normal.iter_mut().for_each(|c| *c = -*c);
                     offset = -offset;
                 }
