@@ -8,6 +8,7 @@
 //! - [`reconstruct`]: the closed mesh through the points (paper II-C);
 //! - [`segment`]: splitting complex objects into graspable parts (paper III);
 //! - [`descriptor`]: the 3-D Zernike shape descriptor (paper V-C);
+//! - [`grasp`]: triplet search, eps_L1 quality and the Barrett hand (paper IV-A, IV-C, V-E);
 //! - [`planner`]: runs the stages in order for each case of the paper's Table I.
 //!
 //! The service on top: [`service`] (use cases on a bounded worker pool), [`api`] (axum routes),
@@ -17,6 +18,7 @@ pub mod cli;
 pub mod cloud;
 pub mod descriptor;
 pub mod geometry;
+pub mod grasp;
 pub mod io;
 pub mod planner;
 pub mod reconstruct;
