@@ -339,6 +339,8 @@ components:
         - no_surface
         - low_mesh_confidence
         - no_volume
+        - no_grasp
+        - bad_grasp_parameters
         - overloaded
         - deadline_exceeded
         - cancelled

@@ -12,8 +12,9 @@ use clap::{Parser, Subcommand};
 use serde_json::{Value, json};
 
 use crate::descriptor::DescriptorOptions;
+use crate::grasp::{GraspOptions, HandKind};
 use crate::io::{CloudFormat, MeshFormat, read_cloud_file, write_mesh};
-use crate::planner::{AnalyzeOptions, Cancel, analyze};
+use crate::planner::{Analysis, AnalyzeOptions, Cancel, PlanOptions, analyze, plan};
 
 /// graspd: grasp planning from point clouds.
 #[derive(Debug, Parser)]
@@ -27,6 +28,8 @@ pub struct Cli {
 enum Command {
     /// Reconstruct a closed mesh from a cloud and print its measures as JSON.
     Analyze(AnalyzeArgs),
+    /// Analyse a cloud and plan a force-closure grasp on it (no experience table).
+    Grasp(GraspArgs),
     /// Run the HTTP service until SIGINT or SIGTERM.
     Serve(serve::ServeArgs),
     /// Exit 0 when a server answers `GET /healthz` with 200 (the Docker HEALTHCHECK).
@@ -64,6 +67,7 @@ pub fn run() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Analyze(args) => run_analyze(args).map(Some),
+        Command::Grasp(args) => run_grasp(args).map(Some),
         Command::Serve(args) => serve::run(args).map(|()| None),
         Command::Healthcheck(args) => healthcheck::run(args).map(|()| None),
     };
@@ -111,7 +115,13 @@ fn run_analyze(args: AnalyzeArgs) -> Result<Value, String> {
     }
     let mut output = serde_json::to_value(&analysis.object).map_err(|e| e.to_string())?;
     output["timings_ms"] = serde_json::to_value(&analysis.timings).map_err(|e| e.to_string())?;
-    if args.include.contains(&Include::Parts) {
+    add_included(&mut output, &analysis, &args.include);
+    Ok(output)
+}
+
+/// Adds what `--include` asked for to an analysis's JSON.
+fn add_included(output: &mut Value, analysis: &Analysis, include: &[Include]) {
+    if include.contains(&Include::Parts) {
         let segmentation = &analysis.segmentation;
         output["part_of_face"] = json!(segmentation.part_of_face);
         let parts: Vec<Value> = segmentation
@@ -132,7 +142,7 @@ fn run_analyze(args: AnalyzeArgs) -> Result<Value, String> {
     if let Some(descriptor) = &analysis.descriptor {
         output["descriptor"] = json!(descriptor.values);
     }
-    if args.include.contains(&Include::Mesh) {
+    if include.contains(&Include::Mesh) {
         let vertices: Vec<[f64; 3]> = analysis
             .mesh
             .vertices
@@ -141,5 +151,74 @@ fn run_analyze(args: AnalyzeArgs) -> Result<Value, String> {
             .collect();
         output["mesh"] = json!({ "vertices": vertices, "faces": analysis.mesh.faces });
     }
+}
+
+/// Which hand `graspd grasp` configures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Hand {
+    Barrett,
+    None,
+}
+
+#[derive(Debug, clap::Args)]
+struct GraspArgs {
+    /// The cloud: .json, .ply, .pcd, .xyz or .txt.
+    file: PathBuf,
+    /// The cloud's format, when its extension does not say it.
+    #[arg(long)]
+    format: Option<CloudFormat>,
+    /// Extra output, comma-separated.
+    #[arg(long, value_delimiter = ',')]
+    include: Vec<Include>,
+    /// Seed of the random choices: the same seed gives the same grasp.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Coulomb friction coefficient.
+    #[arg(long, default_value_t = 1.0)]
+    mu: f64,
+    /// Triplets sampled at most (N).
+    #[arg(long, default_value_t = 400)]
+    samples: usize,
+    /// Stop at the first grasp whose eps_L1 reaches this.
+    #[arg(long, default_value_t = 0.15)]
+    threshold: f64,
+    /// The hand to configure for the chosen triplet.
+    #[arg(long, value_enum, default_value_t = Hand::Barrett)]
+    hand: Hand,
+}
+
+fn run_grasp(args: GraspArgs) -> Result<Value, String> {
+    let cloud = read_cloud_file(&args.file, args.format).map_err(|e| e.to_string())?;
+    let options = PlanOptions {
+        analyze: AnalyzeOptions {
+            seed: args.seed,
+            descriptor: args
+                .include
+                .contains(&Include::Descriptor)
+                .then(DescriptorOptions::default),
+            ..AnalyzeOptions::default()
+        },
+        grasp: GraspOptions {
+            mu: args.mu,
+            samples: args.samples,
+            threshold: args.threshold,
+            seed: args.seed,
+            hand: match args.hand {
+                Hand::Barrett => HandKind::Barrett,
+                Hand::None => HandKind::None,
+            },
+        },
+    };
+    let plan = plan(&cloud, &options, &Cancel::new())
+        .map_err(|e| format!("{}: {e}", args.file.display()))?;
+    let mut output = json!({
+        "case": plan.case,
+        "source": "search",
+        "experience_id": null,
+        "grasp": plan.grasp.grasp,
+        "object": plan.analysis.object,
+        "timings_ms": plan.analysis.timings,
+    });
+    add_included(&mut output, &plan.analysis, &args.include);
     Ok(output)
 }

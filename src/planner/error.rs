@@ -1,5 +1,6 @@
 //! Why planning produced no answer.
 
+use crate::grasp::GraspError;
 use crate::reconstruct::ReconstructError;
 
 /// The planner's errors. All but [`PlanError::Cancelled`] are about the input cloud.
@@ -11,6 +12,8 @@ pub enum PlanError {
     Coplanar,
     #[error(transparent)]
     Mesh(#[from] ReconstructError),
+    #[error("no grasp: {0}")]
+    Grasp(GraspError),
     #[error("planning was cancelled (deadline passed or client gone)")]
     Cancelled,
 }
@@ -25,6 +28,8 @@ impl PlanError {
             Self::Coplanar | Self::Mesh(ReconstructError::Coplanar) => "coplanar_points",
             Self::Mesh(ReconstructError::NoSurface) => "no_surface",
             Self::Mesh(ReconstructError::LowConfidence { .. }) => "low_mesh_confidence",
+            Self::Grasp(GraspError::NoTriplet { .. }) => "no_grasp",
+            Self::Grasp(_) => "bad_grasp_parameters",
             Self::Cancelled => "cancelled",
         }
     }
