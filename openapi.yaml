@@ -26,9 +26,10 @@ paths:
       operationId: planGrasp
       summary: Plan a force-closure grasp for the object in a cloud.
       description: |
-        Reconstructs the object, looks it up in the experience table and adapts a stored grasp
-        or searches afresh (the three cases of the paper's Table I). With `learn=true` what was
-        planned is stored. Until the grasp planner is part of the build the answer is 501.
+        Reconstructs the object and searches a force-closure triplet on it, on its parts when it
+        is complex (cases `unknown_simple` and `unknown_complex` of the paper's Table I). The
+        experience table (case `known`, `learn`) is not consulted yet: every answer has
+        `source: search` and `experience_id: null`.
       parameters:
         - $ref: '#/components/parameters/hand'
         - $ref: '#/components/parameters/mu'
@@ -56,8 +57,6 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '500':
           $ref: '#/components/responses/Internal'
-        '501':
-          $ref: '#/components/responses/NotImplemented'
         '503':
           $ref: '#/components/responses/Unavailable'
   /v1/analyze:
@@ -272,12 +271,6 @@ components:
         application/json:
           schema:
             $ref: '#/components/schemas/Error'
-    NotImplemented:
-      description: The route's planner stage is not part of this build yet (`not_implemented`).
-      content:
-        application/json:
-          schema:
-            $ref: '#/components/schemas/Error'
     Unavailable:
       description: |
         `overloaded`: every worker is busy and the queue is full (with `Retry-After`);
@@ -348,7 +341,6 @@ components:
         - not_ready
         - not_found
         - method_not_allowed
-        - not_implemented
         - internal
     Error:
       type: object

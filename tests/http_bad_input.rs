@@ -149,13 +149,6 @@ async fn bad_clouds_get_their_4xx_and_code() {
     ];
     for route in ["/v1/analyze", "/v1/grasp"] {
         for (what, content_type, body, status, code) in &cases {
-            if route == "/v1/grasp"
-                && *status == 422
-                && *code != "empty_cloud"
-                && *code != "invalid_cloud"
-            {
-                continue; // needs the planner behind /v1/grasp (it answers 501 until it lands)
-            }
             let response = server.post(route, content_type, body.clone()).await;
             let (got, body) = error_code("POST", route, response, *status).await;
             assert_eq!(got, *code, "{route}: {what}: {body}");

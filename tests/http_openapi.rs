@@ -196,13 +196,28 @@ async fn every_documented_route_is_served_and_its_answers_validate() {
         answer["parts"].as_u64().unwrap()
     );
 
-    // Until the grasp planner lands, /v1/grasp answers with its documented 501.
+    // A grasp, with the hand and every extra, validates too; and it is the grasp that
+    // `graspd grasp` prints for the same seed.
     let response = server
-        .post("/v1/grasp?seed=1&hand=none", "application/x-ply", cloud)
+        .post(
+            "/v1/grasp?seed=1&include=mesh,parts,descriptor",
+            "application/x-ply",
+            cloud,
+        )
         .await;
-    let status = response.status().as_u16();
-    assert!(status == 200 || status == 501, "{status}");
-    assert_documented("POST", "/v1/grasp", response).await;
+    assert_eq!(response.status(), 200);
+    let answer = assert_documented("POST", "/v1/grasp", response).await;
+    assert_eq!(answer["source"], "search");
+    assert_eq!(answer["grasp"]["force_closure"], true);
+    let cli = std::process::Command::new(env!("CARGO_BIN_EXE_graspd"))
+        .args(["grasp", "--seed", "1"])
+        .arg(http_support::data_dir().join("objects/mug/full.ply"))
+        .output()
+        .unwrap();
+    assert!(cli.status.success());
+    let printed: serde_json::Value = serde_json::from_slice(&cli.stdout).unwrap();
+    assert_eq!(printed["grasp"], answer["grasp"]);
+    assert_eq!(printed["case"], answer["case"]);
 
     // Nothing documented is a 404 or 405 on the real server.
     for (method, path) in documented_operations() {

@@ -108,7 +108,6 @@ impl ApiError {
                     PoolError::JobPanicked => (S::INTERNAL_SERVER_ERROR, "internal"),
                 },
                 ServiceError::Database(_) => (S::INTERNAL_SERVER_ERROR, "internal"),
-                ServiceError::NotImplemented(_) => (S::NOT_IMPLEMENTED, "not_implemented"),
             },
         }
     }

@@ -4,6 +4,8 @@
 mod analyze_response;
 mod cloud_body;
 mod error;
+mod extras;
+mod grasp_response;
 mod mesh_json;
 mod part_measures;
 mod query_params;
@@ -20,6 +22,8 @@ use tracing::Level;
 pub use analyze_response::AnalyzeResponse;
 pub use cloud_body::{PlanningQuery, PlanningRequest};
 pub use error::ApiError;
+pub use extras::Extras;
+pub use grasp_response::GraspResponse;
 pub use mesh_json::MeshJson;
 pub use part_measures::PartMeasures;
 pub use query_params::{AnalyzeQuery, GraspQuery, MAX_SAMPLES};

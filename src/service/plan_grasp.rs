@@ -1,10 +1,10 @@
-//! Use case of `POST /v1/grasp`: a cloud's bytes in, a force-closure grasp out.
-//!
-//! WAITING for `planner::plan_grasp` on main: the request is validated and admitted, its
-//! body read and parsed as a cloud on the pool, then the answer is 501 until the planner
-//! lands.
+//! Use case of `POST /v1/grasp`: a cloud's bytes in, a force-closure grasp out (the
+//! experience table is not consulted yet: every answer is a search).
 
+use crate::descriptor::DescriptorOptions;
+use crate::grasp::{GraspOptions, HandKind};
 use crate::io::{CloudFormat, read_cloud};
+use crate::planner::{AnalyzeOptions, Cancel, Plan, PlanOptions, plan};
 
 use super::{Admission, Service, ServiceError};
 
@@ -55,15 +55,47 @@ impl Default for GraspRequest {
 }
 
 impl Service {
-    /// Plans a grasp on the cloud in `body` (on the pool, within the deadline).
+    /// Parses `body` as a cloud and plans a grasp on it (on the pool, within the deadline).
     pub async fn plan_grasp(
         &self,
         admission: Admission,
         body: bytes::Bytes,
         format: CloudFormat,
-        _request: GraspRequest,
-    ) -> Result<serde_json::Value, ServiceError> {
-        admission.run(move |_| read_cloud(&body, format)).await??;
-        Err(ServiceError::NotImplemented("grasp planning"))
+        request: &GraspRequest,
+    ) -> Result<Plan, ServiceError> {
+        let options = PlanOptions {
+            analyze: AnalyzeOptions {
+                seed: request.seed,
+                descriptor: request.include_descriptor.then(DescriptorOptions::default),
+                ..AnalyzeOptions::default()
+            },
+            grasp: GraspOptions {
+                mu: request.mu,
+                samples: request.samples,
+                threshold: request.threshold,
+                seed: request.seed,
+                hand: match request.hand {
+                    Hand::Barrett => HandKind::Barrett,
+                    Hand::None => HandKind::None,
+                },
+            },
+        };
+        let job = move |cancel: &Cancel| -> Result<Plan, ServiceError> {
+            let cloud = tracing::info_span!("read_cloud", format = %format, bytes = body.len())
+                .in_scope(|| read_cloud(&body, format))?;
+            drop(body);
+            Ok(plan(&cloud, &options, cancel)?)
+        };
+        let planned = admission.run(job).await??;
+        for (stage, ms) in planned.analysis.timings.stages() {
+            self.metrics.record_stage(stage, *ms);
+        }
+        let stats = &planned.grasp.stats;
+        self.metrics.record_search(
+            stats.triplets as u64,
+            stats.force_closure as u64,
+            stats.collision_rejections as u64,
+        );
+        Ok(planned)
     }
 }

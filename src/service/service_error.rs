@@ -21,7 +21,4 @@ pub enum ServiceError {
     /// The database did not answer as it should.
     #[error("database: {0}")]
     Database(#[from] sqlx::Error),
-    /// A route whose planner stage has not landed yet.
-    #[error("{0} is not available in this build yet")]
-    NotImplemented(&'static str),
 }

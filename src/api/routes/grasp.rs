@@ -3,22 +3,21 @@
 use axum::Json;
 use axum::extract::State;
 
-use crate::api::{ApiError, AppState, GraspQuery, PlanningRequest};
+use crate::api::{ApiError, AppState, GraspQuery, GraspResponse, PlanningRequest};
 
 pub async fn grasp(
     State(state): State<AppState>,
     request: PlanningRequest<GraspQuery>,
-) -> Result<Json<serde_json::Value>, ApiError> {
+) -> Result<Json<GraspResponse>, ApiError> {
     let PlanningRequest {
         query: GraspQuery(query),
         format,
         admission,
         body,
     } = request;
-    Ok(Json(
-        state
-            .service
-            .plan_grasp(admission, body, format, query)
-            .await?,
-    ))
+    let planned = state
+        .service
+        .plan_grasp(admission, body, format, &query)
+        .await?;
+    Ok(Json(GraspResponse::new(planned, &query)))
 }
