@@ -99,14 +99,7 @@ fn run_analyze(args: AnalyzeArgs) -> Result<Value, String> {
         None => None,
     };
     let cloud = read_cloud_file(&args.file, args.format).map_err(|e| e.to_string())?;
-    let options = AnalyzeOptions {
-        seed: args.seed,
-        descriptor: args
-            .include
-            .contains(&Include::Descriptor)
-            .then(DescriptorOptions::default),
-        ..AnalyzeOptions::default()
-    };
+    let options = analyze_options(args.seed, &args.include);
     let analysis = analyze(&cloud, &options, &Cancel::new())
         .map_err(|e| format!("{}: {e}", args.file.display()))?;
     if let (Some(path), Some(format)) = (&args.mesh_out, mesh_format) {
@@ -117,6 +110,17 @@ fn run_analyze(args: AnalyzeArgs) -> Result<Value, String> {
     output["timings_ms"] = serde_json::to_value(&analysis.timings).map_err(|e| e.to_string())?;
     add_included(&mut output, &analysis, &args.include);
     Ok(output)
+}
+
+/// The paper's analysis with `seed`, computing the descriptor when it is to be printed.
+fn analyze_options(seed: u64, include: &[Include]) -> AnalyzeOptions {
+    AnalyzeOptions {
+        seed,
+        descriptor: include
+            .contains(&Include::Descriptor)
+            .then(DescriptorOptions::default),
+        ..AnalyzeOptions::default()
+    }
 }
 
 /// Adds what `--include` asked for to an analysis's JSON.
@@ -190,14 +194,7 @@ struct GraspArgs {
 fn run_grasp(args: GraspArgs) -> Result<Value, String> {
     let cloud = read_cloud_file(&args.file, args.format).map_err(|e| e.to_string())?;
     let options = PlanOptions {
-        analyze: AnalyzeOptions {
-            seed: args.seed,
-            descriptor: args
-                .include
-                .contains(&Include::Descriptor)
-                .then(DescriptorOptions::default),
-            ..AnalyzeOptions::default()
-        },
+        analyze: analyze_options(args.seed, &args.include),
         grasp: GraspOptions {
             mu: args.mu,
             samples: args.samples,

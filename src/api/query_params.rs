@@ -8,7 +8,8 @@ use axum::extract::Query;
 use axum::http::request::Parts;
 
 use super::{ApiError, PlanningQuery};
-use crate::service::{AnalyzeRequest, GraspRequest, Hand};
+use crate::grasp::HandKind;
+use crate::service::{AnalyzeRequest, GraspRequest};
 
 /// The parameters of a query by name, each at most once, each one the route knows.
 struct Params(BTreeMap<String, String>);
@@ -143,8 +144,8 @@ impl PlanningQuery for GraspQuery {
         let defaults = GraspRequest::default();
         let hand = match params.0.get("hand").map(String::as_str) {
             None => defaults.hand,
-            Some("barrett") => Hand::Barrett,
-            Some("none") => Hand::None,
+            Some("barrett") => HandKind::Barrett,
+            Some("none") => HandKind::None,
             Some(other) => {
                 return Err(ApiError::parameter(
                     "hand",

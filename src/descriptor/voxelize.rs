@@ -211,33 +211,7 @@ mod tests {
 
     /// The unit cube [0, 1]³ with outward faces.
     fn cube() -> TriMesh {
-        let v = |x: Real, y: Real, z: Real| Point::new(x, y, z);
-        TriMesh::new(
-            vec![
-                v(0., 0., 0.),
-                v(1., 0., 0.),
-                v(1., 1., 0.),
-                v(0., 1., 0.),
-                v(0., 0., 1.),
-                v(1., 0., 1.),
-                v(1., 1., 1.),
-                v(0., 1., 1.),
-            ],
-            vec![
-                [0, 2, 1],
-                [0, 3, 2],
-                [4, 5, 6],
-                [4, 6, 7],
-                [0, 1, 5],
-                [0, 5, 4],
-                [2, 3, 7],
-                [2, 7, 6],
-                [1, 2, 6],
-                [1, 6, 5],
-                [0, 4, 7],
-                [0, 7, 3],
-            ],
-        )
+        TriMesh::cuboid(Point::new(0.0, 0.0, 0.0), Point::new(1.0, 1.0, 1.0))
     }
 
     #[test]

@@ -94,30 +94,7 @@ mod tests {
 
     /// An axis-aligned box [0, a] × [0, b] × [0, c], outward winding.
     fn cuboid(a: Real, b: Real, c: Real) -> TriMesh {
-        let vertices = (0..8)
-            .map(|i| {
-                Point::new(
-                    a * (i & 1) as Real,
-                    b * ((i >> 1) & 1) as Real,
-                    c * ((i >> 2) & 1) as Real,
-                )
-            })
-            .collect();
-        let faces = vec![
-            [0, 2, 1],
-            [1, 2, 3],
-            [4, 5, 6],
-            [5, 7, 6], // z = 0, z = c
-            [0, 1, 4],
-            [1, 5, 4],
-            [2, 6, 3],
-            [3, 6, 7], // y = 0, y = b
-            [0, 4, 2],
-            [2, 4, 6],
-            [1, 3, 5],
-            [3, 7, 5], // x = 0, x = a
-        ];
-        TriMesh::new(vertices, faces)
+        TriMesh::cuboid(Point::origin(), Point::new(a, b, c))
     }
 
     #[test]

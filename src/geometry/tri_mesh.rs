@@ -46,6 +46,42 @@ impl TriMesh {
         Self { vertices, faces }
     }
 
+    /// The axis-aligned box from `min` to `max`, 8 vertices and 12 outward faces: vertex
+    /// `i` has the `max` coordinate on x for i in {1, 2, 5, 6}, on y for {2, 3, 6, 7}, on z
+    /// for {4..8}; faces 0–1 are the bottom (z = min), 2–3 the top, then y = min, y = max,
+    /// x = max, x = min.
+    pub fn cuboid(min: Point, max: Point) -> Self {
+        let corner = |x: bool, y: bool, z: bool| {
+            Point::new(
+                if x { max.x } else { min.x },
+                if y { max.y } else { min.y },
+                if z { max.z } else { min.z },
+            )
+        };
+        let vertices = [false, true]
+            .iter()
+            .flat_map(|&z| {
+                [(false, false), (true, false), (true, true), (false, true)]
+                    .map(|(x, y)| corner(x, y, z))
+            })
+            .collect();
+        let faces = vec![
+            [0, 2, 1],
+            [0, 3, 2],
+            [4, 5, 6],
+            [4, 6, 7],
+            [0, 1, 5],
+            [0, 5, 4],
+            [2, 3, 7],
+            [2, 7, 6],
+            [1, 2, 6],
+            [1, 6, 5],
+            [0, 4, 7],
+            [0, 7, 3],
+        ];
+        Self { vertices, faces }
+    }
+
     /// The three corners of face `f`.
     pub fn triangle(&self, f: usize) -> [Point; 3] {
         self.faces[f].map(|v| self.vertices[v as usize])

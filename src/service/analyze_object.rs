@@ -2,10 +2,10 @@
 //! stored.
 
 use crate::descriptor::DescriptorOptions;
-use crate::io::{CloudFormat, read_cloud};
+use crate::io::CloudFormat;
 use crate::planner::{Analysis, AnalyzeOptions, Cancel, analyze};
 
-use super::{Admission, Service, ServiceError};
+use super::{Admission, Service, ServiceError, read_body};
 
 /// What `POST /v1/analyze` asks for, validated.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -36,9 +36,7 @@ impl Service {
             ..AnalyzeOptions::default()
         };
         let job = move |cancel: &Cancel| -> Result<Analysis, ServiceError> {
-            let cloud = tracing::info_span!("read_cloud", format = %format, bytes = body.len())
-                .in_scope(|| read_cloud(&body, format))?;
-            drop(body);
+            let cloud = read_body(body, format)?;
             Ok(analyze(&cloud, &options, cancel)?)
         };
         let analysis = admission.run(job).await??;

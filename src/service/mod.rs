@@ -4,6 +4,7 @@
 
 mod analyze_object;
 mod plan_grasp;
+mod read_body;
 mod readiness;
 mod service_error;
 mod worker_pool;
@@ -13,9 +14,10 @@ use std::sync::Arc;
 use sqlx::SqlitePool;
 
 use crate::telemetry::Metrics;
+use read_body::read_body;
 
 pub use analyze_object::AnalyzeRequest;
-pub use plan_grasp::{GraspRequest, Hand};
+pub use plan_grasp::GraspRequest;
 pub use readiness::Readiness;
 pub use service_error::ServiceError;
 pub use worker_pool::{Admission, PoolConfig, PoolError, RETRY_AFTER, WorkerPool};

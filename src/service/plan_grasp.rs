@@ -3,26 +3,16 @@
 
 use crate::descriptor::DescriptorOptions;
 use crate::grasp::{GraspOptions, HandKind};
-use crate::io::{CloudFormat, read_cloud};
+use crate::io::CloudFormat;
 use crate::planner::{AnalyzeOptions, Cancel, Plan, PlanOptions, plan};
 
-use super::{Admission, Service, ServiceError};
-
-/// Which hand to configure for the chosen triplet.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Hand {
-    /// The BarrettHand BH8 (paper IV-C, Algorithm 2) with a collision check. Default.
-    #[default]
-    Barrett,
-    /// Contacts only.
-    None,
-}
+use super::{Admission, Service, ServiceError, read_body};
 
 /// What `POST /v1/grasp` asks for, validated; every default is the paper's.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GraspRequest {
     /// Default Barrett.
-    pub hand: Hand,
+    pub hand: HandKind,
     /// Coulomb friction μ, finite and ≥ 0. Default 1.
     pub mu: f64,
     /// Triplets sampled at most, N ≥ 1. Default 400.
@@ -41,7 +31,7 @@ pub struct GraspRequest {
 impl Default for GraspRequest {
     fn default() -> Self {
         Self {
-            hand: Hand::Barrett,
+            hand: HandKind::Barrett,
             mu: 1.0,
             samples: 400,
             threshold: 0.15,
@@ -74,16 +64,11 @@ impl Service {
                 samples: request.samples,
                 threshold: request.threshold,
                 seed: request.seed,
-                hand: match request.hand {
-                    Hand::Barrett => HandKind::Barrett,
-                    Hand::None => HandKind::None,
-                },
+                hand: request.hand,
             },
         };
         let job = move |cancel: &Cancel| -> Result<Plan, ServiceError> {
-            let cloud = tracing::info_span!("read_cloud", format = %format, bytes = body.len())
-                .in_scope(|| read_cloud(&body, format))?;
-            drop(body);
+            let cloud = read_body(body, format)?;
             Ok(plan(&cloud, &options, cancel)?)
         };
         let planned = admission.run(job).await??;
