@@ -1,6 +1,7 @@
 //! Issue 2's benchmarks: `analyze` of a 10,000-point cloud end to end (≤ 100 ms median; the
 //! paper needed about 4.3 s for these stages), and meshing 2,000 points (≤ 30 ms), with the
-//! Delaunay tetrahedralization alone. Run with `cargo bench --bench analyze`.
+//! Delaunay tetrahedralization alone; and issue 5's whole grasp for 10,000-point clouds.
+//! Run with `cargo bench --bench analyze`.
 //!
 //! The clouds are drawn uniformly from the dev duck's and the dev mug's true meshes
 //! (`tests/data/objects/*/mesh.ply`), with normals, as the holdout's 10,000-point clouds are.
@@ -12,7 +13,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use graspd::geometry::{Delaunay3, PointCloud, surface_sample};
-use graspd::planner::{AnalyzeOptions, Cancel, analyze};
+use graspd::planner::{AnalyzeOptions, Cancel, PlanOptions, analyze, plan};
 use graspd::reconstruct::{ReconstructOptions, reconstruct};
 
 fn benches(c: &mut Criterion) {
@@ -40,6 +41,14 @@ fn benches(c: &mut Criterion) {
         });
         group.bench_function(format!("delaunay {id}, 2000 points"), |b| {
             b.iter(|| Delaunay3::new(black_box(cloud.points())))
+        });
+    }
+    // Issue 5: the whole grasp (analysis, segmentation, triplet search, hand) for a
+    // 10,000-point convex object (≤ 150 ms) and a complex one (≤ 400 ms).
+    for id in ["prim_capsule", "duck"] {
+        let dense = surface_sample(&common::true_mesh(id), 10_000, 1).expect("a mesh with area");
+        group.bench_function(format!("grasp {id}, 10000 points"), |b| {
+            b.iter(|| plan(black_box(&dense), &PlanOptions::default(), &Cancel::new()))
         });
     }
     group.finish();
