@@ -57,6 +57,22 @@ struct Facet {
     visited: u32,
 }
 
+impl Facet {
+    /// A live facet with no outside points assigned yet.
+    fn new(vertices: [u8; DIM], normal: Wrench, offset: f64, neighbours: [u32; DIM]) -> Self {
+        Self {
+            vertices,
+            normal,
+            offset,
+            neighbours,
+            outside: 0,
+            furthest: (0, 0.0),
+            alive: true,
+            visited: 0,
+        }
+    }
+}
+
 /// Reusable buffers: one per thread, so scoring in parallel needs no locking.
 #[derive(Default)]
 struct Workspace {
@@ -261,16 +277,8 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
             normal.iter_mut().for_each(|c| *c = -*c);
             offset = -offset;
         }
-        ws.facets.push(Facet {
-            vertices,
-            normal,
-            offset,
-            neighbours,
-            outside: 0,
-            furthest: (0, 0.0),
-            alive: true,
-            visited: 0,
-        });
+        ws.facets
+            .push(Facet::new(vertices, normal, offset, neighbours));
     }
 
     // Outside sets: each point goes to a facet it is above.
@@ -390,16 +398,8 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
             if let Some(slot) = other.neighbours.iter().position(|&x| x == fi) {
                 other.neighbours[slot] = id;
             }
-            ws.facets.push(Facet {
-                vertices,
-                normal,
-                offset,
-                neighbours,
-                outside: 0,
-                furthest: (0, 0.0),
-                alive: true,
-                visited: 0,
-            });
+            ws.facets
+                .push(Facet::new(vertices, normal, offset, neighbours));
             ws.new_facets.push(id);
             // Ridges through the apex: the new facet minus one of its other vertices. Two new
             // facets sharing one are neighbours; the key is the ridge's vertex set as a mask.

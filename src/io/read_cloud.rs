@@ -34,16 +34,24 @@ pub fn read_cloud_file(
 ) -> Result<PointCloud, ReadError> {
     let path = path.as_ref();
     in_file(path, || {
-        let format = match format {
-            Some(format) => format,
-            None => {
-                let extension = path.extension().and_then(|e| e.to_str()).unwrap_or("");
-                CloudFormat::from_extension(extension)
-                    .ok_or_else(|| ReadError::UnknownFormat(extension.to_string()))?
-            }
-        };
+        let format = format_of(path, format, CloudFormat::from_extension)?;
         read_cloud(&std::fs::read(path)?, format)
     })
+}
+
+/// `given`, or else the format `path`'s extension names.
+pub(crate) fn format_of<F>(
+    path: &Path,
+    given: Option<F>,
+    from_extension: impl Fn(&str) -> Option<F>,
+) -> Result<F, ReadError> {
+    match given {
+        Some(format) => Ok(format),
+        None => {
+            let extension = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+            from_extension(extension).ok_or_else(|| ReadError::UnknownFormat(extension.to_string()))
+        }
+    }
 }
 
 /// Runs `read`, naming `path` in its error.

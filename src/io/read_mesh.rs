@@ -6,7 +6,7 @@ use crate::geometry::{Point, TriMesh};
 
 use super::obj_mesh::read_obj_mesh;
 use super::ply_mesh::read_ply_mesh;
-use super::read_cloud::in_file;
+use super::read_cloud::{format_of, in_file};
 use super::{MeshFormat, PlyEncoding, ReadError, write_mesh_obj, write_mesh_ply};
 
 /// Reads a triangle mesh; polygons are fan-triangulated, so their winding is kept.
@@ -27,14 +27,7 @@ pub fn read_mesh_file(
 ) -> Result<TriMesh, ReadError> {
     let path = path.as_ref();
     in_file(path, || {
-        let format = match format {
-            Some(format) => format,
-            None => {
-                let extension = path.extension().and_then(|e| e.to_str()).unwrap_or("");
-                MeshFormat::from_extension(extension)
-                    .ok_or_else(|| ReadError::UnknownFormat(extension.to_string()))?
-            }
-        };
+        let format = format_of(path, format, MeshFormat::from_extension)?;
         read_mesh(&std::fs::read(path)?, format)
     })
 }
