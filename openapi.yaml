@@ -26,10 +26,16 @@ paths:
       operationId: planGrasp
       summary: Plan a force-closure grasp for the object in a cloud.
       description: |
-        Reconstructs the object and searches a force-closure triplet on it, on its parts when it
-        is complex (cases `unknown_simple` and `unknown_complex` of the paper's Table I). The
-        experience table (case `known`, `learn`) is not consulted yet: every answer has
-        `source: search` and `experience_id: null`.
+        Reconstructs the object and looks its shape descriptor up in the shared experience
+        table. When a stored object lies within the server's similarity threshold
+        (`--similarity`, descriptor distance 0.025 by default), is not passed over for reported
+        failures, and its stored triplet, carried into this object's frame (centre of mass,
+        principal axes, volume^1/3; each axis-sign choice tried), snapped to the new surface
+        and re-scored, keeps force closure, a collision-free hand and at least 80 % of
+        min(`threshold`, the stored quality): case `known`, `source: experience`, no
+        segmentation and no search. Otherwise the object is searched, on its parts when it is
+        complex (cases `unknown_simple` and `unknown_complex` of the paper's Table I), and with
+        `learn=true` a force-closure result is stored (`stored: true`).
       parameters:
         - $ref: '#/components/parameters/hand'
         - $ref: '#/components/parameters/mu'
@@ -38,6 +44,12 @@ paths:
         - $ref: '#/components/parameters/seed'
         - $ref: '#/components/parameters/learn'
         - $ref: '#/components/parameters/include'
+        - name: X-Robot-Id
+          in: header
+          description: The robot asking (1 to 128 visible ASCII characters); stored with a new entry.
+          schema:
+            type: string
+            maxLength: 128
       requestBody:
         $ref: '#/components/requestBodies/Cloud'
       responses:
@@ -87,6 +99,138 @@ paths:
           $ref: '#/components/responses/Internal'
         '503':
           $ref: '#/components/responses/Unavailable'
+  /v1/experiences:
+    get:
+      operationId: listExperiences
+      summary: A page of the experience table, in id order.
+      parameters:
+        - name: limit
+          in: query
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 1000
+            default: 100
+        - name: after
+          in: query
+          description: Only entries with a larger id; the previous page's `next_after`.
+          schema:
+            type: integer
+        - name: robot_id
+          in: query
+          description: Only the entries this robot stored.
+          schema:
+            type: string
+      responses:
+        '200':
+          description: The page.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ExperiencePage'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+  /v1/experiences/{id}:
+    parameters:
+      - $ref: '#/components/parameters/experienceId'
+    get:
+      operationId: getExperience
+      summary: One entry.
+      responses:
+        '200':
+          description: The entry.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Experience'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+    delete:
+      operationId: deleteExperience
+      summary: Delete one entry; lookups no longer find it.
+      responses:
+        '204':
+          description: Deleted.
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+  /v1/experiences/{id}/outcome:
+    parameters:
+      - $ref: '#/components/parameters/experienceId'
+    post:
+      operationId: reportOutcome
+      summary: Report whether the entry's grasp held when a robot executed it.
+      description: |
+        The outcomes give a Beta(2 + successes, 1 + failures) posterior on the probability that
+        the grasp holds; an entry whose posterior mean falls under 1/2 (failures outnumbering
+        successes by two or more) is passed over by lookups in favour of the next candidate or
+        a fresh search.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [success]
+              additionalProperties: false
+              properties:
+                success:
+                  type: boolean
+      responses:
+        '200':
+          description: The entry with its new counts.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Experience'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+  /v1/experiences/export:
+    get:
+      operationId: exportExperiences
+      summary: The whole table as NDJSON, one entry (as `Experience`, without `reliability`) a line, in id order.
+      responses:
+        '200':
+          description: The entries.
+          content:
+            application/x-ndjson:
+              schema:
+                type: string
+  /v1/experiences/import:
+    post:
+      operationId: importExperiences
+      summary: Store the entries of an export that are not here yet.
+      description: |
+        All or nothing: a line that is not a valid entry (`invalid_import`, the message names
+        the line) stores nothing. Idempotent: an entry whose content hash is already stored is
+        left as it is, so the same export imported twice is stored once. The other site's ids
+        are not kept; `robot_id`, `created_at` and the outcome counts are.
+      requestBody:
+        required: true
+        content:
+          application/x-ndjson:
+            schema:
+              type: string
+      responses:
+        '200':
+          description: What was imported.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ImportReport'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
   /healthz:
     get:
       operationId: health
@@ -125,7 +269,9 @@ paths:
         `graspd_queue_depth`, `graspd_in_flight`, `graspd_workers`, `graspd_queue_capacity`,
         `graspd_rejections_total` (by `reason`: `busy`, `deadline`, `client_gone`),
         `graspd_stage_duration_seconds` (by `stage`), `graspd_triplets_sampled_total`,
-        `graspd_triplets_force_closure_total`, `graspd_triplets_collision_rejected_total`.
+        `graspd_triplets_force_closure_total`, `graspd_triplets_collision_rejected_total`,
+        `graspd_experience_hits_total`, `graspd_experience_misses_total`,
+        `graspd_experience_stored_total`, `graspd_experience_entries`.
       responses:
         '200':
           description: The metrics.
@@ -146,6 +292,13 @@ paths:
                 type: string
 components:
   parameters:
+    experienceId:
+      name: id
+      in: path
+      required: true
+      schema:
+        type: integer
+        minimum: 1
     hand:
       name: hand
       in: query
@@ -194,7 +347,7 @@ components:
     learn:
       name: learn
       in: query
-      description: Store what was planned in the experience table.
+      description: Store what a search found (with force closure) in the experience table; the table is consulted either way.
       schema:
         type: boolean
         default: true
@@ -257,10 +410,17 @@ components:
             $ref: '#/components/schemas/Error'
     Unprocessable:
       description: |
-        A query parameter is unknown, repeated or out of range (`invalid_parameter`, with
-        `parameter` naming it), or the cloud gives no object: `empty_cloud` (no finite point),
+        A query parameter or header is unknown, repeated or out of range (`invalid_parameter`,
+        with `parameter` naming it), a JSON body is not what the route takes (`invalid_body`),
+        an import line is not an entry (`invalid_import`), or the cloud gives no object: `empty_cloud` (no finite point),
         `invalid_cloud`, `too_few_points`, `coplanar_points`, `no_surface`,
         `low_mesh_confidence` (under 0.90), `no_volume`.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    NotFound:
+      description: No experience entry with this id (`experience_not_found`).
       content:
         application/json:
           schema:
@@ -340,6 +500,9 @@ components:
         - shutting_down
         - not_ready
         - not_found
+        - experience_not_found
+        - invalid_body
+        - invalid_import
         - method_not_allowed
         - internal
     Error:
@@ -588,7 +751,7 @@ components:
       allOf:
         - $ref: '#/components/schemas/Extras'
         - type: object
-          required: [case, source, experience_id, grasp, object, timings_ms]
+          required: [case, source, experience_id, stored, grasp, object, timings_ms]
           properties:
             case:
               type: string
@@ -597,8 +760,14 @@ components:
               type: string
               enum: [experience, search]
             experience_id:
-              description: The experience entry used or stored; `null` when nothing was stored (`learn=false`).
+              description: |
+                The entry a known object's grasp was adapted from, or the entry this search is
+                stored as (a new one, or an equal one already there); `null` when nothing was
+                stored (`learn=false`, or no force closure).
               type: [integer, 'null']
+            stored:
+              description: This request added the entry `experience_id` to the table.
+              type: boolean
             grasp:
               $ref: '#/components/schemas/Grasp'
             object:
@@ -606,3 +775,105 @@ components:
             timings_ms:
               $ref: '#/components/schemas/Timings'
       unevaluatedProperties: false
+    ExperienceContact:
+      description: A contact in the object's normalised frame (positions in units of volume^1/3 along the principal axes from the centre of mass; unit normals on the same axes).
+      type: object
+      required: [position, normal]
+      additionalProperties: false
+      properties:
+        position:
+          $ref: '#/components/schemas/Vec3'
+        normal:
+          $ref: '#/components/schemas/Vec3'
+    Experience:
+      description: One entry of the experience table (paper VI; hand-independent).
+      type: object
+      required: [id, content_hash, robot_id, created_at, successes, failures, descriptor, volume, center_of_mass, principal_axes, contacts, quality, mu, planned_as]
+      properties:
+        id:
+          type: integer
+        content_hash:
+          description: SHA-256 of the content (every number's IEEE-754 bits, then `planned_as`), lowercase hex.
+          type: string
+          pattern: '^[0-9a-f]{64}$'
+        robot_id:
+          type: [string, 'null']
+        created_at:
+          description: RFC 3339, UTC.
+          type: string
+        successes:
+          type: integer
+          minimum: 0
+        failures:
+          type: integer
+          minimum: 0
+        descriptor:
+          description: The 49 Zernike invariants of the object.
+          type: array
+          items:
+            type: number
+          minItems: 49
+          maxItems: 49
+        volume:
+          type: number
+          exclusiveMinimum: 0
+        center_of_mass:
+          $ref: '#/components/schemas/Vec3'
+        principal_axes:
+          type: array
+          items:
+            $ref: '#/components/schemas/Vec3'
+          minItems: 3
+          maxItems: 3
+        contacts:
+          type: array
+          items:
+            $ref: '#/components/schemas/ExperienceContact'
+          minItems: 3
+          maxItems: 3
+        quality:
+          type: number
+          minimum: 0
+        mu:
+          type: number
+          minimum: 0
+        planned_as:
+          type: string
+          enum: [unknown_simple, unknown_complex]
+        reliability:
+          type: object
+          required: [success_probability, passed_over]
+          additionalProperties: false
+          properties:
+            success_probability:
+              description: Posterior mean of Beta(2 + successes, 1 + failures).
+              type: number
+            passed_over:
+              type: boolean
+      additionalProperties: false
+    ExperiencePage:
+      type: object
+      required: [experiences, next_after]
+      additionalProperties: false
+      properties:
+        experiences:
+          type: array
+          items:
+            $ref: '#/components/schemas/Experience'
+        next_after:
+          description: Pass as `after` for the next page; `null` on the last page.
+          type: [integer, 'null']
+    ImportReport:
+      type: object
+      required: [imported, already_present, ids]
+      additionalProperties: false
+      properties:
+        imported:
+          type: integer
+        already_present:
+          type: integer
+        ids:
+          description: The id here of every line's entry, in order.
+          type: array
+          items:
+            type: integer

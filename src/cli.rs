@@ -125,8 +125,8 @@ fn analyze_options(seed: u64, include: &[Include]) -> AnalyzeOptions {
 
 /// Adds what `--include` asked for to an analysis's JSON.
 fn add_included(output: &mut Value, analysis: &Analysis, include: &[Include]) {
-    if include.contains(&Include::Parts) {
-        let segmentation = &analysis.segmentation;
+    if let (true, Some(segmentation)) = (include.contains(&Include::Parts), &analysis.segmentation)
+    {
         output["part_of_face"] = json!(segmentation.part_of_face);
         let parts: Vec<Value> = segmentation
             .parts
@@ -212,6 +212,7 @@ fn run_grasp(args: GraspArgs) -> Result<Value, String> {
         "case": plan.case,
         "source": "search",
         "experience_id": null,
+        "stored": false,
         "grasp": plan.grasp.grasp,
         "object": plan.analysis.object,
         "timings_ms": plan.analysis.timings,

@@ -9,6 +9,7 @@
 //! - [`segment`]: splitting complex objects into graspable parts (paper III);
 //! - [`descriptor`]: the 3-D Zernike shape descriptor (paper V-C);
 //! - [`grasp`]: triplet search, eps_L1 quality and the Barrett hand (paper IV-A, IV-C, V-E);
+//! - [`experience`]: the shared object–grasp table and adapting stored grasps (paper IV-B, VI);
 //! - [`planner`]: runs the stages in order for each case of the paper's Table I.
 //!
 //! The service on top: [`service`] (use cases on a bounded worker pool), [`api`] (axum routes),
@@ -17,6 +18,7 @@
 pub mod cli;
 pub mod cloud;
 pub mod descriptor;
+pub mod experience;
 pub mod geometry;
 pub mod grasp;
 pub mod io;

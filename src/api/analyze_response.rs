@@ -21,7 +21,7 @@ impl AnalyzeResponse {
     /// Packs `analysis` with the extras `request` asked for.
     pub fn new(analysis: Analysis, request: &AnalyzeRequest) -> Self {
         Self {
-            extras: Extras::new(&analysis, request.include_mesh, request.include_parts),
+            extras: Extras::new(&analysis, request.include),
             object: analysis.object,
             timings_ms: analysis.timings,
         }

@@ -76,6 +76,44 @@ impl<Q: PlanningQuery> FromRequest<AppState> for PlanningRequest<Q> {
     }
 }
 
+/// The whole body of a data route (not a planning one): its `Content-Type` one of
+/// `accepted` (415 otherwise), read up to `limit` bytes (413 past it).
+pub async fn read_data_body(
+    request: Request,
+    limit: usize,
+    accepted: &[&str],
+) -> Result<Bytes, ApiError> {
+    let (parts, body) = request.into_parts();
+    let content_type = parts
+        .headers
+        .get(CONTENT_TYPE)
+        .map(|v| String::from_utf8_lossy(v.as_bytes()).into_owned());
+    let essence = content_type.as_deref().map(|ct| {
+        ct.split(';')
+            .next()
+            .unwrap_or("")
+            .trim()
+            .to_ascii_lowercase()
+    });
+    if !essence.is_some_and(|e| accepted.contains(&e.as_str())) {
+        tokio::spawn(discard(body, limit));
+        return Err(ApiError::UnsupportedMediaTypeFor {
+            content_type,
+            expected: accepted.join(", "),
+        });
+    }
+    let declared = parts
+        .headers
+        .get(CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.parse::<u64>().ok());
+    if declared.is_some_and(|length| length > limit as u64) {
+        tokio::spawn(discard(body, limit));
+        return Err(ApiError::BodyTooLarge { limit });
+    }
+    read_limited(body, limit, declared.unwrap_or(0) as usize).await
+}
+
 /// The cloud format named by the request's `Content-Type`.
 fn cloud_format(parts: &Parts) -> Result<CloudFormat, ApiError> {
     let content_type = parts

@@ -9,6 +9,7 @@ use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
+use crate::experience::StoreError;
 use crate::geometry::CloudError;
 use crate::io::ReadError;
 use crate::planner::PlanError;
@@ -23,6 +24,18 @@ pub enum ApiError {
         None => "missing content type: send application/json, application/x-ply, model/ply, application/x-pcd or text/plain".to_string(),
     })]
     UnsupportedMediaType { content_type: Option<String> },
+    /// A data route's `Content-Type` is missing or not one it takes.
+    #[error("{}", match .content_type {
+        Some(ct) => format!("unsupported content type '{ct}': send {expected}"),
+        None => format!("missing content type: send {expected}"),
+    })]
+    UnsupportedMediaTypeFor {
+        content_type: Option<String>,
+        expected: String,
+    },
+    /// A JSON body that is not what the route takes.
+    #[error("invalid body: {0}")]
+    InvalidBody(String),
     /// A query parameter that is unknown, repeated or out of range.
     #[error("query parameter '{name}': {message}")]
     InvalidParameter { name: String, message: String },
@@ -75,6 +88,10 @@ impl ApiError {
             Self::UnsupportedMediaType { .. } => {
                 (S::UNSUPPORTED_MEDIA_TYPE, "unsupported_media_type")
             }
+            Self::UnsupportedMediaTypeFor { .. } => {
+                (S::UNSUPPORTED_MEDIA_TYPE, "unsupported_media_type")
+            }
+            Self::InvalidBody(_) => (S::UNPROCESSABLE_ENTITY, "invalid_body"),
             Self::InvalidParameter { .. } => (S::UNPROCESSABLE_ENTITY, "invalid_parameter"),
             Self::BodyTooLarge { .. } => (S::PAYLOAD_TOO_LARGE, "body_too_large"),
             Self::BodyRead(_) => (S::BAD_REQUEST, "body_read_failed"),
@@ -108,6 +125,15 @@ impl ApiError {
                     PoolError::JobPanicked => (S::INTERNAL_SERVER_ERROR, "internal"),
                 },
                 ServiceError::Database(_) => (S::INTERNAL_SERVER_ERROR, "internal"),
+                ServiceError::ExperienceNotFound(_) => (S::NOT_FOUND, "experience_not_found"),
+                ServiceError::Import(_) => (S::UNPROCESSABLE_ENTITY, "invalid_import"),
+                ServiceError::Store(error) => match error {
+                    StoreError::Entry(_) => (S::UNPROCESSABLE_ENTITY, "invalid_import"),
+                    StoreError::WriterGone => (S::SERVICE_UNAVAILABLE, "shutting_down"),
+                    StoreError::Database(_) | StoreError::Corrupt { .. } => {
+                        (S::INTERNAL_SERVER_ERROR, "internal")
+                    }
+                },
             },
         }
     }

@@ -5,6 +5,7 @@ use serde::Serialize;
 use super::{MeshJson, PartMeasures};
 use crate::geometry::Real;
 use crate::planner::Analysis;
+use crate::service::Include;
 
 /// What `include` may add to an answer: `Extras` of `openapi.yaml`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -23,15 +24,27 @@ pub struct Extras {
 }
 
 impl Extras {
-    /// The mesh and parts of `analysis` when asked for, and its descriptor when computed.
-    pub fn new(analysis: &Analysis, include_mesh: bool, include_parts: bool) -> Self {
-        let segmentation = &analysis.segmentation;
+    /// What `include` asked for of `analysis`. An object that was not segmented (a known
+    /// one) has every face in part 0 and no part measures.
+    pub fn new(analysis: &Analysis, include: Include) -> Self {
+        let segmentation = analysis.segmentation.as_ref();
         Self {
-            mesh: include_mesh.then(|| MeshJson::from(&analysis.mesh)),
-            part_measures: include_parts
-                .then(|| segmentation.parts.iter().map(PartMeasures::from).collect()),
-            part_of_face: include_parts.then(|| segmentation.part_of_face.clone()),
-            descriptor: analysis.descriptor.as_ref().map(|d| d.values.clone()),
+            mesh: include.mesh.then(|| MeshJson::from(&analysis.mesh)),
+            part_measures: include.parts.then(|| {
+                segmentation.map_or_else(Vec::new, |s| {
+                    s.parts.iter().map(PartMeasures::from).collect()
+                })
+            }),
+            part_of_face: include.parts.then(|| {
+                segmentation.map_or_else(
+                    || vec![0; analysis.mesh.faces.len()],
+                    |s| s.part_of_face.clone(),
+                )
+            }),
+            descriptor: include
+                .descriptor
+                .then(|| analysis.descriptor.as_ref().map(|d| d.values.clone()))
+                .flatten(),
         }
     }
 }

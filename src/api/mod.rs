@@ -8,7 +8,7 @@ mod extras;
 mod grasp_response;
 mod mesh_json;
 mod part_measures;
-mod query_params;
+pub(crate) mod query_params;
 mod request_metrics;
 mod routes;
 mod state;
@@ -20,7 +20,7 @@ use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
 
 pub use analyze_response::AnalyzeResponse;
-pub use cloud_body::{PlanningQuery, PlanningRequest};
+pub use cloud_body::{PlanningQuery, PlanningRequest, read_data_body};
 pub use error::ApiError;
 pub use extras::Extras;
 pub use grasp_response::GraspResponse;

@@ -5,18 +5,19 @@ use std::collections::BTreeMap;
 use std::str::FromStr;
 
 use axum::extract::Query;
+use axum::http::Uri;
 use axum::http::request::Parts;
 
 use super::{ApiError, PlanningQuery};
 use crate::grasp::HandKind;
-use crate::service::{AnalyzeRequest, GraspRequest};
+use crate::service::{AnalyzeRequest, ExperiencePage, GraspRequest, Include, MAX_PAGE};
 
 /// The parameters of a query by name, each at most once, each one the route knows.
 struct Params(BTreeMap<String, String>);
 
 impl Params {
-    fn parse(parts: &Parts, known: &[&str]) -> Result<Self, ApiError> {
-        let Query(pairs) = Query::<Vec<(String, String)>>::try_from_uri(&parts.uri)
+    fn parse(uri: &Uri, known: &[&str]) -> Result<Self, ApiError> {
+        let Query(pairs) = Query::<Vec<(String, String)>>::try_from_uri(uri)
             .map_err(|e| ApiError::parameter("query", format!("malformed query string: {e}")))?;
         let mut params = BTreeMap::new();
         for (name, value) in pairs {
@@ -76,17 +77,17 @@ impl Params {
         }
     }
 
-    /// `include=mesh,parts,descriptor` (any subset, any order): the three flags.
-    fn include(&self) -> Result<[bool; 3], ApiError> {
-        let mut flags = [false; 3];
+    /// `include=mesh,parts,descriptor` (any subset, any order).
+    fn include(&self) -> Result<Include, ApiError> {
+        let mut flags = Include::default();
         let Some(list) = self.0.get("include") else {
             return Ok(flags);
         };
         for item in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
             match item {
-                "mesh" => flags[0] = true,
-                "parts" => flags[1] = true,
-                "descriptor" => flags[2] = true,
+                "mesh" => flags.mesh = true,
+                "parts" => flags.parts = true,
+                "descriptor" => flags.descriptor = true,
                 other => {
                     return Err(ApiError::parameter(
                         "include",
@@ -107,15 +108,12 @@ pub struct AnalyzeQuery(pub AnalyzeRequest);
 
 impl PlanningQuery for AnalyzeQuery {
     fn from_parts(parts: &Parts) -> Result<Self, ApiError> {
-        let params = Params::parse(parts, &["seed", "include"])?;
-        let [include_mesh, include_parts, include_descriptor] = params.include()?;
+        let params = Params::parse(&parts.uri, &["seed", "include"])?;
         Ok(Self(AnalyzeRequest {
             seed: params
                 .parsed("seed", "an integer from 0 to 2^64-1")?
                 .unwrap_or(0),
-            include_mesh,
-            include_parts,
-            include_descriptor,
+            include: params.include()?,
         }))
     }
 }
@@ -130,7 +128,7 @@ pub struct GraspQuery(pub GraspRequest);
 impl PlanningQuery for GraspQuery {
     fn from_parts(parts: &Parts) -> Result<Self, ApiError> {
         let params = Params::parse(
-            parts,
+            &parts.uri,
             &[
                 "hand",
                 "mu",
@@ -162,7 +160,6 @@ impl PlanningQuery for GraspQuery {
                 format!("expected an integer from 1 to {MAX_SAMPLES}, got {samples}"),
             ));
         }
-        let [include_mesh, include_parts, include_descriptor] = params.include()?;
         Ok(Self(GraspRequest {
             hand,
             mu: params.number(
@@ -182,9 +179,44 @@ impl PlanningQuery for GraspQuery {
                 .parsed("seed", "an integer from 0 to 2^64-1")?
                 .unwrap_or(defaults.seed),
             learn: params.boolean("learn", defaults.learn)?,
-            include_mesh,
-            include_parts,
-            include_descriptor,
+            robot_id: robot_id(parts)?,
+            include: params.include()?,
         }))
     }
+}
+
+/// The `X-Robot-Id` header: 1 to 128 visible ASCII characters, when given.
+fn robot_id(parts: &Parts) -> Result<Option<String>, ApiError> {
+    let Some(value) = parts.headers.get("x-robot-id") else {
+        return Ok(None);
+    };
+    let text = value.to_str().unwrap_or("").trim();
+    let valid = (1..=128).contains(&text.len()) && text.bytes().all(|b| b.is_ascii_graphic());
+    match valid {
+        true => Ok(Some(text.to_string())),
+        false => Err(ApiError::parameter(
+            "X-Robot-Id",
+            "expected 1 to 128 visible ASCII characters",
+        )),
+    }
+}
+
+/// The validated query of `GET /v1/experiences`.
+pub fn experience_page(uri: &Uri) -> Result<ExperiencePage, ApiError> {
+    let params = Params::parse(uri, &["limit", "after", "robot_id"])?;
+    let defaults = ExperiencePage::default();
+    let limit = params
+        .parsed::<usize>("limit", &format!("an integer from 1 to {MAX_PAGE}"))?
+        .unwrap_or(defaults.limit);
+    if !(1..=MAX_PAGE).contains(&limit) {
+        return Err(ApiError::parameter(
+            "limit",
+            format!("expected an integer from 1 to {MAX_PAGE}, got {limit}"),
+        ));
+    }
+    Ok(ExperiencePage {
+        limit,
+        after: params.parsed("after", "an entry id (integer)")?,
+        robot_id: params.0.get("robot_id").cloned(),
+    })
 }

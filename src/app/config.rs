@@ -7,6 +7,8 @@ use std::time::Duration;
 
 use serde::Deserialize;
 
+use crate::geometry::Real;
+use crate::planner::SIMILARITY_THRESHOLD;
 use crate::telemetry::LogFormat;
 
 /// Default body limit: a binary PLY of 2,000,000 points with normals in single precision
@@ -33,6 +35,9 @@ pub struct ServeConfig {
     pub max_body_bytes: usize,
     /// Human lines (default) or JSON.
     pub log_format: LogFormat,
+    /// Largest descriptor distance at which a stored object counts as the same or a similar
+    /// one. Default [`SIMILARITY_THRESHOLD`].
+    pub similarity: Real,
 }
 
 impl ServeConfig {
@@ -47,6 +52,7 @@ impl ServeConfig {
             deadline: Duration::from_millis(DEFAULT_DEADLINE_MS),
             max_body_bytes: DEFAULT_MAX_BODY_MB << 20,
             log_format: LogFormat::Human,
+            similarity: SIMILARITY_THRESHOLD,
         }
     }
 }
@@ -63,7 +69,7 @@ fn default_workers() -> usize {
 
 /// Settings as given by flags and environment (`None` = not given), or by the config file.
 /// The file uses the flags' names: `listen`, `db`, `workers`, `queue`, `deadline_ms`,
-/// `max_body_mb`, `log_format`.
+/// `max_body_mb`, `log_format`, `similarity`.
 #[derive(Debug, Clone, Default, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ConfigLayer {
@@ -74,6 +80,7 @@ pub struct ConfigLayer {
     pub deadline_ms: Option<u64>,
     pub max_body_mb: Option<usize>,
     pub log_format: Option<LogFormat>,
+    pub similarity: Option<Real>,
 }
 
 /// Why the settings are not usable.
@@ -86,6 +93,8 @@ pub enum ConfigError {
     },
     #[error("config file {path}: {message}")]
     Parse { path: String, message: String },
+    #[error("similarity must be a finite number >= 0, got {0}")]
+    Similarity(Real),
     #[error("{name} must be at least {min}, got {value}")]
     TooSmall {
         name: &'static str,
@@ -118,6 +127,7 @@ impl ConfigLayer {
             deadline_ms: self.deadline_ms.or(lower.deadline_ms),
             max_body_mb: self.max_body_mb.or(lower.max_body_mb),
             log_format: self.log_format.or(lower.log_format),
+            similarity: self.similarity.or(lower.similarity),
         }
     }
 
@@ -146,6 +156,10 @@ impl ConfigLayer {
             1,
             self.max_body_mb.unwrap_or(DEFAULT_MAX_BODY_MB) as u64,
         )? as usize;
+        let similarity = self.similarity.unwrap_or(SIMILARITY_THRESHOLD);
+        if !(similarity.is_finite() && similarity >= 0.0) {
+            return Err(ConfigError::Similarity(similarity));
+        }
         Ok(ServeConfig {
             listen: self.listen.unwrap_or(defaults.listen),
             database: self.db.unwrap_or(defaults.database),
@@ -154,6 +168,7 @@ impl ConfigLayer {
             deadline: Duration::from_millis(deadline_ms),
             max_body_bytes: max_body_mb << 20,
             log_format: self.log_format.unwrap_or_default(),
+            similarity,
         })
     }
 }

@@ -14,6 +14,8 @@ use std::time::Duration;
 use tokio::net::TcpListener;
 
 use crate::api::{AppState, router};
+use crate::experience::{ExperienceStore, StoreError};
+use crate::planner::RecallOptions;
 use crate::service::{PoolConfig, Service, WorkerPool};
 use crate::telemetry::Metrics;
 
@@ -29,6 +31,8 @@ const DRAIN_PATIENCE: Duration = Duration::from_secs(10);
 pub enum StartError {
     #[error("opening database {path}: {source}")]
     Database { path: String, source: sqlx::Error },
+    #[error("reading the experience table of {path}: {source}")]
+    Experience { path: String, source: StoreError },
     #[error("listening on {address}: {source}")]
     Listen {
         address: SocketAddr,
@@ -54,6 +58,12 @@ impl Application {
                     path: config.database.display().to_string(),
                     source,
                 })?;
+        let experience = ExperienceStore::open(database.clone())
+            .await
+            .map_err(|source| StartError::Experience {
+                path: config.database.display().to_string(),
+                source,
+            })?;
         let metrics = Metrics::new();
         let pool_config = PoolConfig {
             workers: config.workers,
@@ -61,7 +71,11 @@ impl Application {
             deadline: config.deadline,
         };
         let pool = WorkerPool::new(pool_config, metrics.clone());
-        let service = Service::new(pool, database, metrics);
+        let recall = RecallOptions {
+            max_distance: config.similarity,
+            ..RecallOptions::default()
+        };
+        let service = Service::new(pool, database, experience, recall, metrics);
         let listener =
             TcpListener::bind(config.listen)
                 .await

@@ -34,6 +34,10 @@ pub struct ServeArgs {
     /// Log format: human or json [default: human]
     #[arg(long, env = "GRASPD_LOG_FORMAT")]
     log_format: Option<LogFormat>,
+    /// Largest Zernike-descriptor distance at which a stored object counts as known
+    /// [default: 0.025]
+    #[arg(long, env = "GRASPD_SIMILARITY")]
+    similarity: Option<f64>,
     /// TOML file with any of the settings above (keys as the flags, with underscores)
     #[arg(long, env = "GRASPD_CONFIG")]
     config: Option<PathBuf>,
@@ -53,6 +57,7 @@ pub fn run(args: ServeArgs) -> Result<(), String> {
         deadline_ms: args.deadline_ms,
         max_body_mb: args.max_body_mb,
         log_format: args.log_format,
+        similarity: args.similarity,
     };
     let config = given.over(file).resolve().map_err(|e| e.to_string())?;
     init_logging(config.log_format);

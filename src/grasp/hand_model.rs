@@ -26,8 +26,10 @@ use parry3d_f64::math::{Pose, Rotation, Vector as PVector};
 use parry3d_f64::query::intersection_test;
 use parry3d_f64::shape::{Capsule, Cylinder};
 
-use super::barrett::BarrettPose;
+use super::barrett::{BarrettPose, barrett_pose};
 use super::contact::Contact;
+use super::grasp_plan::HandConfig;
+use super::options::HandKind;
 use super::ray_crossings::{Crossing, SurfaceRays};
 use crate::geometry::{Point, Real, Vector};
 
@@ -113,6 +115,28 @@ fn any_perpendicular(z: &Vector) -> Vector {
 
 fn pv(p: &Point) -> PVector {
     PVector::new(p.x, p.y, p.z)
+}
+
+/// The Barrett configuration of a triplet (Algorithm 2) and whether it is collision-free:
+/// the palm outside the object and no solid of the hand model intersecting it. `None` for a
+/// collinear triplet.
+pub fn barrett_config(
+    contacts: &[Contact; 3],
+    object: &SurfaceRays,
+    scratch: &mut Vec<Crossing>,
+) -> Option<HandConfig> {
+    let pose = barrett_pose(contacts, object, scratch)?;
+    let solids = hand_solids(&pose, contacts);
+    let free = pose.palm_clearance > 0.0 && !collides(&solids, object, scratch);
+    let q = pose.orientation.into_inner();
+    Some(HandConfig {
+        kind: HandKind::Barrett,
+        position: pose.position.coords.into(),
+        orientation: [q.w, q.i, q.j, q.k],
+        spread: pose.spread,
+        extension: pose.extension,
+        collision_free: free,
+    })
 }
 
 /// Whether any solid of the hand intersects the object (surfaces touching, or a solid

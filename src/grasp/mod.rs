@@ -24,13 +24,14 @@ pub use barrett::{
     BarrettPose, PALM_DISTANCE_AT_ZERO, PALM_DISTANCE_SLOPE, barrett_pose, circumcircle,
 };
 pub use contact::Contact;
+pub(crate) use eps_l1::score_unit_contacts;
 pub use eps_l1::{
     CONE_EDGES, Quality, eps_of_wrenches, push_primitive_wrenches, score_contacts, tangent_basis,
 };
 pub use error::GraspError;
 pub use force_closure_precheck::certainly_not_force_closure;
 pub use grasp_plan::{Grasp, GraspPlan, HandConfig, SearchStats};
-pub use hand_model::{HandSolids, collides, hand_solids};
+pub use hand_model::{HandSolids, barrett_config, collides, hand_solids};
 pub use object_frame::ObjectFrame;
 pub use options::{GraspOptions, HandKind};
 pub use ray_crossings::{Crossing, SurfaceRays};

@@ -7,7 +7,7 @@
 //! `f64`). The same walk answers point-in-solid by crossing parity.
 
 use parry3d_f64::math::Vector as PVector;
-use parry3d_f64::query::{PointQuery, Ray};
+use parry3d_f64::query::{PointQuery, PointQueryWithLocation, Ray};
 use parry3d_f64::shape::TriMesh as ParryMesh;
 
 use super::error::GraspError;
@@ -148,6 +148,15 @@ impl SurfaceRays {
         let q = to_parry(p);
         let proj = self.parry.project_local_point(q, false);
         (proj.point - q).length()
+    }
+
+    /// The point of the surface nearest to `p` and the face it lies on.
+    pub fn nearest(&self, p: &Point) -> (Point, u32) {
+        let (projection, (face, _)) = self
+            .parry
+            .project_local_point_and_get_location(to_parry(p), false);
+        let q = projection.point;
+        (Point::new(q.x, q.y, q.z), face)
     }
 
     /// The parry mesh, for collision queries against the same BVH.

@@ -19,12 +19,11 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
-use super::barrett::barrett_pose;
 use super::contact::Contact;
 use super::eps_l1::{Quality, score_unit_contacts};
 use super::error::GraspError;
 use super::grasp_plan::{Grasp, GraspPlan, HandConfig, SearchStats};
-use super::hand_model::{collides, hand_solids};
+use super::hand_model::barrett_config;
 use super::object_frame::ObjectFrame;
 use super::options::{GraspOptions, HandKind};
 use super::ray_crossings::SurfaceRays;
@@ -133,20 +132,7 @@ pub fn plan_grasp(
             }
             stats.hand_checks += 1;
             let mut scratch = Vec::new();
-            let config = barrett_pose(contacts, collision_rays, &mut scratch).map(|pose| {
-                let solids = hand_solids(&pose, contacts);
-                let free =
-                    pose.palm_clearance > 0.0 && !collides(&solids, collision_rays, &mut scratch);
-                let q = pose.orientation.into_inner();
-                HandConfig {
-                    kind: HandKind::Barrett,
-                    position: pose.position.coords.into(),
-                    orientation: [q.w, q.i, q.j, q.k],
-                    spread: pose.spread,
-                    extension: pose.extension,
-                    collision_free: free,
-                }
-            });
+            let config = barrett_config(contacts, collision_rays, &mut scratch);
             if !config.is_some_and(|c| c.collision_free) {
                 stats.collision_rejections += 1;
             }

@@ -68,7 +68,8 @@ pub struct ObjectReport {
     pub convexity: Real,
     /// Fraction of the points the mesh represents.
     pub mesh_confidence: Real,
-    /// Graspable parts (1 for objects with convexity ≥ 0.85, which are not segmented).
+    /// Graspable parts (1 for objects with convexity ≥ 0.85 and for known objects, which are
+    /// not segmented).
     pub parts: usize,
     /// Convexity of the decomposition minus that of the object (0 when not segmented).
     pub convexity_gain: Real,
@@ -84,16 +85,41 @@ pub struct Analysis {
     pub object: ObjectReport,
     pub mesh: TriMesh,
     pub mass: MassProperties,
-    /// The object's parts (one part, the whole, for simple objects).
-    pub segmentation: Segmentation,
+    /// The object's parts (one part, the whole, for simple objects); `None` when the object
+    /// was not segmented (a known object, paper Table I).
+    pub segmentation: Option<Segmentation>,
     /// The 3-D Zernike descriptor, when the options asked for it.
     pub descriptor: Option<Descriptor>,
     pub timings: Timings,
 }
 
 /// Analyses one object's cloud: reduction, denoising, decimation or interpolation, the mesh,
-/// and its measures.
+/// its measures, the descriptor when asked for, and the segmentation.
 pub fn analyze(
+    cloud: &PointCloud,
+    options: &AnalyzeOptions,
+    cancel: &Cancel,
+) -> Result<Analysis, PlanError> {
+    let mut analysis = analyze_shape(cloud, options, cancel)?;
+    cancel.check()?;
+    segment_analysis(&mut analysis, &options.segment);
+    Ok(analysis)
+}
+
+/// Segments an analysed object (paper III) and reports its parts.
+pub fn segment_analysis(analysis: &mut Analysis, options: &SegmentOptions) {
+    let (mesh, mass) = (&analysis.mesh, &analysis.mass);
+    let segmentation = analysis
+        .timings
+        .time("segment", || segment(mesh, mass, options));
+    analysis.object.parts = segmentation.parts.len().max(1);
+    analysis.object.convexity_gain = segmentation.convexity_gain;
+    analysis.segmentation = Some(segmentation);
+}
+
+/// [`analyze`] without the segmentation: what every case of Table I needs, the known one
+/// included.
+pub fn analyze_shape(
     cloud: &PointCloud,
     options: &AnalyzeOptions,
     cancel: &Cancel,
@@ -191,8 +217,6 @@ pub fn analyze(
     let hull_volume = MassProperties::of(&hull)
         .map_or(mass.volume, |h| h.volume)
         .max(mass.volume);
-    cancel.check()?;
-    let segmentation = timings.time("segment", || segment(&mesh, &mass, &options.segment));
     let object = ObjectReport {
         volume: mass.volume,
         center_of_mass: mass.center_of_mass.coords.into(),
@@ -201,8 +225,8 @@ pub fn analyze(
         hull_volume,
         convexity: (mass.volume / hull_volume).clamp(0.0, 1.0),
         mesh_confidence,
-        parts: segmentation.parts.len().max(1),
-        convexity_gain: segmentation.convexity_gain,
+        parts: 1,
+        convexity_gain: 0.0,
         points_in,
         points_used: samples.len(),
     };
@@ -219,7 +243,7 @@ pub fn analyze(
         object,
         mesh,
         mass,
-        segmentation,
+        segmentation: None,
         descriptor,
         timings,
     })

@@ -1,20 +1,39 @@
 //! A grasp for an unknown object (the last two cases of the paper's Table I): the analysis,
 //! then the triplet search on the whole object (simple) or on its parts (complex).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-use super::{Analysis, AnalyzeOptions, Cancel, PlanError, analyze};
-use crate::geometry::{PointCloud, TriMesh};
+use super::{Analysis, AnalyzeOptions, Cancel, PlanError, analyze_shape, segment_analysis};
+use crate::geometry::{PointCloud, Real, TriMesh};
 use crate::grasp::{GraspError, GraspOptions, GraspPlan, ObjectFrame, plan_grasp};
 
 /// Which case of Table I a plan took.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Case {
+    /// A stored grasp of a similar object, adapted: no segmentation, no search.
+    Known,
     /// Convexity ≥ 0.85: searched on the whole object.
     UnknownSimple,
     /// Convexity < 0.85: segmented, searched on the parts.
     UnknownComplex,
+}
+
+impl Case {
+    /// The name in the HTTP contract and the database.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Known => "known",
+            Self::UnknownSimple => "unknown_simple",
+            Self::UnknownComplex => "unknown_complex",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        [Self::Known, Self::UnknownSimple, Self::UnknownComplex]
+            .into_iter()
+            .find(|c| c.name() == name)
+    }
 }
 
 /// Parameters of a plan; every default is the paper's.
@@ -30,15 +49,39 @@ pub struct Plan {
     pub case: Case,
     pub analysis: Analysis,
     pub grasp: GraspPlan,
+    /// The experience entry a known object's grasp was adapted from.
+    pub recalled: Option<Recalled>,
+}
+
+/// Which stored entry a known object was recognised as.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Recalled {
+    pub id: i64,
+    /// Descriptor distance from the object to the entry.
+    pub distance: Real,
 }
 
 /// Analyses `cloud` and searches a grasp on it (paper IV-A, IV-C).
 pub fn plan(cloud: &PointCloud, options: &PlanOptions, cancel: &Cancel) -> Result<Plan, PlanError> {
-    let mut analysis = analyze(cloud, &options.analyze, cancel)?;
+    let analysis = analyze_shape(cloud, &options.analyze, cancel)?;
+    search(analysis, options, cancel)
+}
+
+/// The unknown cases of Table I on an analysed object: segmentation when it is complex, then
+/// the triplet search on the whole or on its parts.
+pub fn search(
+    mut analysis: Analysis,
+    options: &PlanOptions,
+    cancel: &Cancel,
+) -> Result<Plan, PlanError> {
+    cancel.check()?;
+    if analysis.segmentation.is_none() {
+        segment_analysis(&mut analysis, &options.analyze.segment);
+    }
     let parts: Vec<&TriMesh> = analysis
         .segmentation
-        .parts
         .iter()
+        .flat_map(|s| &s.parts)
         .map(|p| &p.mesh)
         .collect();
     // The case is the object's convexity (paper III); a complex object that no cut improved
@@ -67,5 +110,6 @@ pub fn plan(cloud: &PointCloud, options: &PlanOptions, cancel: &Cancel) -> Resul
         case,
         analysis,
         grasp,
+        recalled: None,
     })
 }

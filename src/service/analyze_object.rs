@@ -5,19 +5,15 @@ use crate::descriptor::DescriptorOptions;
 use crate::io::CloudFormat;
 use crate::planner::{Analysis, AnalyzeOptions, Cancel, analyze};
 
-use super::{Admission, Service, ServiceError, read_body};
+use super::{Admission, Include, Service, ServiceError, read_body};
 
 /// What `POST /v1/analyze` asks for, validated.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct AnalyzeRequest {
     /// Seed of the random choices (reduction of clouds over 10,000 points…). Default 0.
     pub seed: u64,
-    /// `include=mesh`: return the mesh.
-    pub include_mesh: bool,
-    /// `include=parts`: return the part of every face.
-    pub include_parts: bool,
-    /// `include=descriptor`: return the 49 Zernike norms.
-    pub include_descriptor: bool,
+    /// What the answer adds.
+    pub include: Include,
 }
 
 impl Service {
@@ -32,7 +28,7 @@ impl Service {
     ) -> Result<Analysis, ServiceError> {
         let options = AnalyzeOptions {
             seed: request.seed,
-            descriptor: request.include_descriptor.then(DescriptorOptions::default),
+            descriptor: request.include.descriptor.then(DescriptorOptions::default),
             ..AnalyzeOptions::default()
         };
         let job = move |cancel: &Cancel| -> Result<Analysis, ServiceError> {

@@ -1,8 +1,9 @@
-//! The use cases behind the HTTP routes: analyse an object, plan a grasp, tell whether the
-//! service is ready. Everything here is free of HTTP; planning runs on the bounded
-//! [`WorkerPool`].
+//! The use cases behind the HTTP routes: analyse an object, plan a grasp (consulting and
+//! filling the experience table), manage the table's entries, tell whether the service is
+//! ready. Everything here is free of HTTP; planning runs on the bounded [`WorkerPool`].
 
 mod analyze_object;
+mod experiences;
 mod plan_grasp;
 mod read_body;
 mod readiness;
@@ -13,28 +14,54 @@ use std::sync::Arc;
 
 use sqlx::SqlitePool;
 
+use crate::experience::ExperienceStore;
+use crate::planner::RecallOptions;
 use crate::telemetry::Metrics;
 use read_body::read_body;
 
 pub use analyze_object::AnalyzeRequest;
-pub use plan_grasp::GraspRequest;
+pub use experiences::{ExperiencePage, ImportError, MAX_PAGE};
+pub use plan_grasp::{GraspRequest, Planned};
 pub use readiness::Readiness;
 pub use service_error::ServiceError;
 pub use worker_pool::{Admission, PoolConfig, PoolError, RETRY_AFTER, WorkerPool};
 
-/// What the use cases share: the worker pool, the database and the metrics.
+/// What an answer may add (the `include` list of the HTTP contract).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Include {
+    /// The mesh's vertices and faces.
+    pub mesh: bool,
+    /// The part of every face and each part's measures.
+    pub parts: bool,
+    /// The 49 Zernike invariants.
+    pub descriptor: bool,
+}
+
+/// What the use cases share: the worker pool, the database, the experience table and the
+/// metrics.
 #[derive(Debug, Clone)]
 pub struct Service {
     pool: WorkerPool,
     database: SqlitePool,
+    experience: ExperienceStore,
+    recall: RecallOptions,
     metrics: Arc<Metrics>,
 }
 
 impl Service {
-    pub fn new(pool: WorkerPool, database: SqlitePool, metrics: Arc<Metrics>) -> Self {
+    pub fn new(
+        pool: WorkerPool,
+        database: SqlitePool,
+        experience: ExperienceStore,
+        recall: RecallOptions,
+        metrics: Arc<Metrics>,
+    ) -> Self {
+        metrics.set_experience_entries(experience.index().len());
         Self {
             pool,
             database,
+            experience,
+            recall,
             metrics,
         }
     }

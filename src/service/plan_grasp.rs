@@ -1,12 +1,16 @@
-//! Use case of `POST /v1/grasp`: a cloud's bytes in, a force-closure grasp out (the
-//! experience table is not consulted yet: every answer is a search).
+//! Use case of `POST /v1/grasp`: a cloud's bytes in, a force-closure grasp out. The object is
+//! looked up in the experience table first (a known object gets a stored grasp, adapted);
+//! otherwise it is searched, and what was found is stored when the request lets it learn.
 
 use crate::descriptor::DescriptorOptions;
+use crate::experience::Inserted;
 use crate::grasp::{GraspOptions, HandKind};
 use crate::io::CloudFormat;
-use crate::planner::{AnalyzeOptions, Cancel, Plan, PlanOptions, plan};
+use crate::planner::{
+    AnalyzeOptions, Cancel, Plan, PlanOptions, experience_of, plan_with_experience,
+};
 
-use super::{Admission, Service, ServiceError, read_body};
+use super::{Admission, Include, Service, ServiceError, read_body};
 
 /// What `POST /v1/grasp` asks for, validated; every default is the paper's.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,11 +25,12 @@ pub struct GraspRequest {
     pub threshold: f64,
     /// Seed of the random reduction and of the sampler. Default 0.
     pub seed: u64,
-    /// Store what was planned in the experience table. Default true.
+    /// Store what a search found in the experience table. Default true.
     pub learn: bool,
-    pub include_mesh: bool,
-    pub include_parts: bool,
-    pub include_descriptor: bool,
+    /// The `X-Robot-Id` of the request, stored with a new entry.
+    pub robot_id: Option<String>,
+    /// What the answer adds.
+    pub include: Include,
 }
 
 impl Default for GraspRequest {
@@ -37,26 +42,37 @@ impl Default for GraspRequest {
             threshold: 0.15,
             seed: 0,
             learn: true,
-            include_mesh: false,
-            include_parts: false,
-            include_descriptor: false,
+            robot_id: None,
+            include: Include::default(),
         }
     }
 }
 
+/// A plan and what the experience table made of it.
+#[derive(Debug, Clone)]
+pub struct Planned {
+    pub plan: Plan,
+    /// The entry a known object's grasp came from, or the one this search stored (or found
+    /// already there with the same content).
+    pub experience_id: Option<i64>,
+    /// Whether this request added an entry to the table.
+    pub stored: bool,
+}
+
 impl Service {
-    /// Parses `body` as a cloud and plans a grasp on it (on the pool, within the deadline).
+    /// Parses `body` as a cloud and plans a grasp on it (on the pool, within the deadline),
+    /// then stores a searched grasp when `request.learn`.
     pub async fn plan_grasp(
         &self,
         admission: Admission,
         body: bytes::Bytes,
         format: CloudFormat,
         request: &GraspRequest,
-    ) -> Result<Plan, ServiceError> {
+    ) -> Result<Planned, ServiceError> {
         let options = PlanOptions {
             analyze: AnalyzeOptions {
                 seed: request.seed,
-                descriptor: request.include_descriptor.then(DescriptorOptions::default),
+                descriptor: Some(DescriptorOptions::default()),
                 ..AnalyzeOptions::default()
             },
             grasp: GraspOptions {
@@ -67,20 +83,56 @@ impl Service {
                 hand: request.hand,
             },
         };
+        let memory = self.experience.index().clone();
+        let recall = self.recall;
         let job = move |cancel: &Cancel| -> Result<Plan, ServiceError> {
             let cloud = read_body(body, format)?;
-            Ok(plan(&cloud, &options, cancel)?)
+            Ok(plan_with_experience(
+                &cloud, &options, &memory, &recall, cancel,
+            )?)
         };
-        let planned = admission.run(job).await??;
-        for (stage, ms) in planned.analysis.timings.stages() {
+        let plan = admission.run(job).await??;
+        for (stage, ms) in plan.analysis.timings.stages() {
             self.metrics.record_stage(stage, *ms);
         }
-        let stats = &planned.grasp.stats;
+        self.metrics.record_lookup(plan.recalled.is_some());
+        if let Some(recalled) = plan.recalled {
+            return Ok(Planned {
+                plan,
+                experience_id: Some(recalled.id),
+                stored: false,
+            });
+        }
+        let stats = &plan.grasp.stats;
         self.metrics.record_search(
             stats.triplets as u64,
             stats.force_closure as u64,
             stats.collision_rejections as u64,
         );
-        Ok(planned)
+        let entry = request
+            .learn
+            .then(|| experience_of(&plan, request.mu))
+            .flatten();
+        let Some(entry) = entry else {
+            return Ok(Planned {
+                plan,
+                experience_id: None,
+                stored: false,
+            });
+        };
+        let Inserted { id, created } = self
+            .experience
+            .insert(entry, request.robot_id.clone())
+            .await?;
+        if created {
+            self.metrics.record_stored();
+            self.metrics
+                .set_experience_entries(self.experience.index().len());
+        }
+        Ok(Planned {
+            plan,
+            experience_id: Some(id),
+            stored: created,
+        })
     }
 }

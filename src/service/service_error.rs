@@ -1,9 +1,10 @@
 //! Why a use case did not produce its answer. The API's error type maps each to a status.
 
+use crate::experience::StoreError;
 use crate::io::ReadError;
 use crate::planner::PlanError;
 
-use super::PoolError;
+use super::{ImportError, PoolError};
 
 /// Why a use case failed.
 #[derive(Debug, thiserror::Error)]
@@ -21,4 +22,13 @@ pub enum ServiceError {
     /// The database did not answer as it should.
     #[error("database: {0}")]
     Database(#[from] sqlx::Error),
+    /// The experience table refused a change or could not be read.
+    #[error("experience table: {0}")]
+    Store(#[from] StoreError),
+    /// No experience entry with this id.
+    #[error("no experience entry {0}")]
+    ExperienceNotFound(i64),
+    /// An import line that is not an entry.
+    #[error("import: {0}")]
+    Import(#[from] ImportError),
 }

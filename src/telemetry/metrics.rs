@@ -86,6 +86,10 @@ pub struct Metrics {
     triplets_sampled: AtomicU64,
     triplets_force_closure: AtomicU64,
     triplets_collision_rejected: AtomicU64,
+    experience_hits: AtomicU64,
+    experience_misses: AtomicU64,
+    experience_stored: AtomicU64,
+    experience_entries: AtomicI64,
 }
 
 /// Decrements its gauge when dropped (also when the work panics).
@@ -146,6 +150,26 @@ impl Metrics {
             .fetch_add(force_closure, Ordering::Relaxed);
         self.triplets_collision_rejected
             .fetch_add(collision_rejected, Ordering::Relaxed);
+    }
+
+    /// One experience lookup of `POST /v1/grasp`: a known object (hit) or a search (miss).
+    pub fn record_lookup(&self, hit: bool) {
+        let counter = match hit {
+            true => &self.experience_hits,
+            false => &self.experience_misses,
+        };
+        counter.fetch_add(1, Ordering::Relaxed);
+    }
+
+    /// One new entry stored in the experience table.
+    pub fn record_stored(&self) {
+        self.experience_stored.fetch_add(1, Ordering::Relaxed);
+    }
+
+    /// The experience table's size now.
+    pub fn set_experience_entries(&self, entries: usize) {
+        self.experience_entries
+            .store(entries as i64, Ordering::Relaxed);
     }
 
     /// Counts one request waiting for a worker until the guard drops.
@@ -278,10 +302,34 @@ impl Metrics {
                 &self.triplets_collision_rejected,
             ),
         ];
-        for (name, help, value) in triplets {
+        let experience = [
+            (
+                "graspd_experience_hits_total",
+                "Grasp requests answered from the experience table (known objects).",
+                &self.experience_hits,
+            ),
+            (
+                "graspd_experience_misses_total",
+                "Grasp requests that found no usable entry and searched.",
+                &self.experience_misses,
+            ),
+            (
+                "graspd_experience_stored_total",
+                "New entries stored in the experience table.",
+                &self.experience_stored,
+            ),
+        ];
+        for (name, help, value) in triplets.into_iter().chain(experience) {
             header(&mut out, name, "counter", help);
             let _ = writeln!(out, "{name} {}", value.load(Ordering::Relaxed));
         }
+        let name = "graspd_experience_entries";
+        header(&mut out, name, "gauge", "Entries in the experience table.");
+        let _ = writeln!(
+            out,
+            "{name} {}",
+            self.experience_entries.load(Ordering::Relaxed)
+        );
         out
     }
 }

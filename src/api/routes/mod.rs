@@ -3,13 +3,14 @@
 //! it with `openapi.yaml` both ways.
 
 mod analyze;
+mod experiences;
 pub mod fallback;
 mod grasp;
 mod health;
 mod metrics;
 pub mod openapi;
 
-use axum::routing::{MethodRouter, get, post};
+use axum::routing::{MethodRouter, delete, get, post};
 
 use super::AppState;
 
@@ -18,6 +19,12 @@ use super::AppState;
 pub enum Endpoint {
     Grasp,
     Analyze,
+    Experiences,
+    ExperienceGet,
+    ExperienceDelete,
+    ExperienceOutcome,
+    ExperiencesExport,
+    ExperiencesImport,
     Healthz,
     Readyz,
     Metrics,
@@ -26,9 +33,15 @@ pub enum Endpoint {
 
 impl Endpoint {
     /// All routes, in the order of the document.
-    pub const ALL: [Endpoint; 6] = [
+    pub const ALL: [Endpoint; 12] = [
         Self::Grasp,
         Self::Analyze,
+        Self::Experiences,
+        Self::ExperienceGet,
+        Self::ExperienceDelete,
+        Self::ExperienceOutcome,
+        Self::ExperiencesExport,
+        Self::ExperiencesImport,
         Self::Healthz,
         Self::Readyz,
         Self::Metrics,
@@ -38,8 +51,17 @@ impl Endpoint {
     /// The HTTP method, upper case.
     pub fn method(self) -> &'static str {
         match self {
-            Self::Grasp | Self::Analyze => "POST",
-            Self::Healthz | Self::Readyz | Self::Metrics | Self::OpenApi => "GET",
+            Self::Grasp | Self::Analyze | Self::ExperienceOutcome | Self::ExperiencesImport => {
+                "POST"
+            }
+            Self::ExperienceDelete => "DELETE",
+            Self::Experiences
+            | Self::ExperienceGet
+            | Self::ExperiencesExport
+            | Self::Healthz
+            | Self::Readyz
+            | Self::Metrics
+            | Self::OpenApi => "GET",
         }
     }
 
@@ -48,6 +70,11 @@ impl Endpoint {
         match self {
             Self::Grasp => "/v1/grasp",
             Self::Analyze => "/v1/analyze",
+            Self::Experiences => "/v1/experiences",
+            Self::ExperienceGet | Self::ExperienceDelete => "/v1/experiences/{id}",
+            Self::ExperienceOutcome => "/v1/experiences/{id}/outcome",
+            Self::ExperiencesExport => "/v1/experiences/export",
+            Self::ExperiencesImport => "/v1/experiences/import",
             Self::Healthz => "/healthz",
             Self::Readyz => "/readyz",
             Self::Metrics => "/metrics",
@@ -60,6 +87,12 @@ impl Endpoint {
         match self {
             Self::Grasp => post(grasp::grasp),
             Self::Analyze => post(analyze::analyze),
+            Self::Experiences => get(experiences::list),
+            Self::ExperienceGet => get(experiences::get),
+            Self::ExperienceDelete => delete(experiences::delete),
+            Self::ExperienceOutcome => post(experiences::outcome),
+            Self::ExperiencesExport => get(experiences::export),
+            Self::ExperiencesImport => post(experiences::import),
             Self::Healthz => get(health::healthz),
             Self::Readyz => get(health::readyz),
             Self::Metrics => get(metrics::metrics),

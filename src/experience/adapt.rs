@@ -1,0 +1,93 @@
+//! Carrying a stored triplet over to a new object (paper IV-B, SPEC.md step 14): read it in
+//! the new object's normalised frame under each of the four axis-sign choices, snap each
+//! contact to the nearest point of the new surface (taking that face's outward normal), and
+//! re-score with eps_L1 and the hand check. The best of the four is the adapted grasp.
+
+use super::{AXIS_SIGNS, Experience, ShapeFrame};
+use crate::geometry::{Point, Real};
+use crate::grasp::{
+    Contact, Grasp, GraspOptions, HandConfig, HandKind, SurfaceRays, barrett_config,
+    score_unit_contacts,
+};
+
+/// An adapted grasp keeps at least this share of the quality a search would settle for.
+pub const RETAINED_QUALITY: Real = 0.8;
+
+/// The new object, as the adaptation sees it.
+pub struct AdaptTarget<'a> {
+    /// Its normalised frame.
+    pub frame: ShapeFrame,
+    /// Its closed mesh, ready for nearest-point, ray and collision queries.
+    pub surface: &'a SurfaceRays,
+    /// ρ, the torque radius (SPEC.md step 12), metres.
+    pub rho: Real,
+}
+
+/// The quality an adapted grasp must reach to be used: [`RETAINED_QUALITY`] × the lesser of
+/// the request's threshold and the stored quality. A search stops at the first grasp over
+/// the threshold, or returns the best of N below it; a grasp carried over to a rescan of the
+/// same object loses a little to the new sampling of its surface, so it is held to 80 % of
+/// what the search accepted, not to more than the search found.
+pub fn acceptance(stored_quality: Real, threshold: Real) -> Real {
+    RETAINED_QUALITY * threshold.min(stored_quality)
+}
+
+/// The stored triplet of `stored` on `target`: the best of the four axis-sign choices (a
+/// collision-free hand first when `options.hand` asks for one, then the highest eps_L1), with
+/// the friction of `options`. `None` when no choice gives three distinct contacts.
+pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) -> Option<Grasp> {
+    let mut scratch = Vec::new();
+    let center = target.frame.center;
+    let mut best: Option<(bool, Grasp)> = None;
+    for signs in AXIS_SIGNS {
+        let frame = target.frame.with_signs(signs);
+        let contacts = stored.contacts.map(|local| {
+            let guess = frame.to_world(&local);
+            let (position, face) = target.surface.nearest(&guess.position);
+            Contact::new(position, target.surface.normal(face))
+        });
+        if !distinct(&contacts.map(|c| c.position)) {
+            continue;
+        }
+        let quality = score_unit_contacts(&contacts, &center, target.rho, options.mu);
+        let hand: Option<HandConfig> = match options.hand {
+            HandKind::None => None,
+            HandKind::Barrett => barrett_config(&contacts, target.surface, &mut scratch),
+        };
+        let feasible = options.hand == HandKind::None || hand.is_some_and(|h| h.collision_free);
+        let grasp = Grasp {
+            contacts,
+            quality: quality.eps,
+            force_closure: quality.force_closure,
+            center_of_mass: center.coords.into(),
+            torque_radius: target.rho,
+            hand,
+        };
+        let better = match &best {
+            None => true,
+            Some((f, b)) => (feasible, grasp.quality) > (*f, b.quality),
+        };
+        if better {
+            best = Some((feasible, grasp));
+        }
+    }
+    best.map(|(_, g)| g)
+}
+
+/// Three contacts at distinct points (two snapped to the same point make no triplet).
+fn distinct(p: &[Point; 3]) -> bool {
+    let scale = (p[1] - p[0]).norm() + (p[2] - p[0]).norm();
+    scale > 0.0
+        && (p[1] - p[0]).norm() > 1e-9 * scale
+        && (p[2] - p[0]).norm() > 1e-9 * scale
+        && (p[2] - p[1]).norm() > 1e-9 * scale
+}
+
+/// Whether an adapted grasp is good enough to answer with (force closure, a feasible hand,
+/// the quality of [`acceptance`]).
+pub fn accepted(grasp: &Grasp, stored: &Experience, options: &GraspOptions) -> bool {
+    let feasible = options.hand == HandKind::None || grasp.hand.is_some_and(|h| h.collision_free);
+    grasp.force_closure
+        && feasible
+        && grasp.quality >= acceptance(stored.quality, options.threshold)
+}

@@ -1,0 +1,31 @@
+//! The object–grasp experience table (paper sections IV-B and VI, SPEC.md step 14): what is
+//! kept of every planned grasp, how a stored triplet is carried over to a new object, how the
+//! robots' reports weigh an entry, the nearest-descriptor index and the SQLite store with its
+//! one writer.
+//!
+//! - [`Experience`]: an entry's content, D(O), T(O), Q(O) of the paper: descriptor, volume,
+//!   principal axes, centre of mass, the triplet in the object's normalised frame, quality.
+//!   Hand-independent: no hand configuration is stored.
+//! - [`ShapeFrame`]: that normalised frame (centre of mass, principal axes, volume^⅓).
+//! - [`adapt`]: a stored triplet read in a new object's frame under each axis-sign choice,
+//!   snapped to the new surface and re-scored.
+//! - [`Reliability`]: a Beta posterior on the outcomes robots report; unreliable entries are
+//!   passed over.
+//! - [`ExperienceIndex`]: the kd-tree (kiddo) over the descriptors; lookups never wait for
+//!   the database.
+//! - [`ExperienceStore`]: the SQLite table and the one writer task every change goes through.
+
+mod adapt;
+mod entry;
+mod index;
+mod reliability;
+mod shape_frame;
+mod store;
+mod writer;
+
+pub use adapt::{AdaptTarget, RETAINED_QUALITY, acceptance, accepted, adapt};
+pub use entry::{DESCRIPTOR_LEN, EntryError, Experience, StoredExperience};
+pub use index::{Candidate, Change, ExperienceIndex, Indexed};
+pub use reliability::{PRIOR_FAILURES, PRIOR_SUCCESSES, Reliability};
+pub use shape_frame::{AXIS_SIGNS, ShapeFrame};
+pub use store::{ExperienceStore, ImportReport, Inserted, Page, StoreError};
