@@ -1,20 +1,22 @@
 //! Every dev `full` cloud over HTTP as PLY, PCD (converted here) and JSON: a 200 that
-//! validates against `openapi.yaml`, and the same object as `graspd analyze` prints for the
-//! same file and seed.
+//! validates against `openapi.yaml`, with the same object as `graspd analyze` prints
+//! (`/v1/analyze`) and the same grasp, case and object as `graspd grasp` prints (`/v1/grasp`,
+//! issue 6), for the same file and seed.
 
 mod http_support;
 
+use std::path::Path;
 use std::process::Command;
 
 use graspd::io::{CloudFormat, PcdEncoding, Precision, read_cloud, write_cloud_pcd};
 use http_support::{TestServer, assert_documented, data_file, json_cloud, object_ids};
 use serde_json::Value;
 
-/// `graspd analyze FILE --seed SEED` as the command line prints it, without the timings.
-fn cli_object(file: &std::path::Path, seed: u64) -> Value {
+/// `graspd COMMAND FILE --seed SEED` as the command line prints it, without the timings.
+fn cli_answer(command: &str, file: &Path, seed: u64) -> Value {
     let output = Command::new(env!("CARGO_BIN_EXE_graspd"))
         .args([
-            "analyze",
+            command,
             &file.display().to_string(),
             "--seed",
             &seed.to_string(),
@@ -23,13 +25,41 @@ fn cli_object(file: &std::path::Path, seed: u64) -> Value {
         .expect("graspd runs");
     assert!(
         output.status.success(),
-        "graspd analyze {}: {}",
+        "graspd {command} {}: {}",
         file.display(),
         String::from_utf8_lossy(&output.stderr)
     );
-    let mut object: Value = serde_json::from_slice(&output.stdout).expect("stdout is JSON");
-    object.as_object_mut().expect("object").remove("timings_ms");
-    object
+    let mut answer: Value = serde_json::from_slice(&output.stdout).expect("stdout is JSON");
+    answer.as_object_mut().expect("object").remove("timings_ms");
+    answer
+}
+
+/// A dev object's `full` cloud as the three bodies a robot may send, with the extension the
+/// command line reads each by and its `Content-Type`.
+fn full_cloud_in_every_format(id: &str) -> [(&'static str, &'static str, Vec<u8>); 3] {
+    let ply = data_file(&format!("objects/{id}/full.ply"));
+    let cloud = read_cloud(&ply, CloudFormat::Ply).expect("dev cloud reads");
+    // Double precision, so that the PCD holds exactly the PLY's points.
+    let pcd = write_cloud_pcd(&cloud, PcdEncoding::Binary, Precision::Double);
+    [
+        ("ply", "application/x-ply", ply),
+        ("pcd", "application/x-pcd", pcd),
+        ("json", "application/json", json_cloud(id, "full")),
+    ]
+}
+
+/// Removes an answer's `timings_ms` and checks that it has a positive total.
+fn without_timings(mut answer: Value, what: &str) -> Value {
+    let timings = answer
+        .as_object_mut()
+        .expect("object")
+        .remove("timings_ms")
+        .unwrap_or_else(|| panic!("{what}: no timings_ms"));
+    assert!(
+        timings["total"].as_f64().is_some_and(|t| t > 0.0),
+        "{what}: timings {timings}"
+    );
+    answer
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -38,33 +68,55 @@ async fn every_full_cloud_in_every_format_gets_the_command_lines_analysis() {
     let seed = 7;
     let mut checked = 0;
     for id in object_ids() {
-        let ply = data_file(&format!("objects/{id}/full.ply"));
-        let cloud = read_cloud(&ply, CloudFormat::Ply).expect("dev cloud reads");
-        // Double precision, so that the PCD holds exactly the PLY's points.
-        let pcd = write_cloud_pcd(&cloud, PcdEncoding::Binary, Precision::Double);
-        let json = json_cloud(&id, "full");
-        for (extension, content_type, body) in [
-            ("ply", "application/x-ply", ply),
-            ("pcd", "application/x-pcd", pcd),
-            ("json", "application/json", json),
-        ] {
+        for (extension, content_type, body) in full_cloud_in_every_format(&id) {
+            let what = format!("{id} as {extension}");
             let file = server.dir.path().join(format!("{id}.{extension}"));
             std::fs::write(&file, &body).expect("temporary file");
-            let expected = cli_object(&file, seed);
+            let expected = cli_answer("analyze", &file, seed);
             let path = format!("/v1/analyze?seed={seed}");
             let response = server.post(&path, content_type, body).await;
-            assert_eq!(response.status(), 200, "{id} as {extension}");
-            let mut answer = assert_documented("POST", "/v1/analyze", response).await;
-            let timings = answer
-                .as_object_mut()
-                .unwrap()
-                .remove("timings_ms")
-                .expect("timings_ms");
-            assert!(timings["total"].as_f64().unwrap() > 0.0);
+            assert_eq!(response.status(), 200, "{what}");
+            let answer = assert_documented("POST", "/v1/analyze", response).await;
             assert_eq!(
-                answer, expected,
-                "{id} as {extension}: HTTP and command line differ"
+                without_timings(answer, &what),
+                expected,
+                "{what}: HTTP and command line differ"
             );
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 90);
+    server.stop().await;
+}
+
+/// Issue 6: `POST /v1/grasp` on every dev `full` cloud in every format plans the grasp that
+/// `graspd grasp` plans for the same file and seed. `learn=false` on a fresh database keeps
+/// every answer a search (nothing stored, nothing to reuse), which is what the command line
+/// does, whatever order the requests come in.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn every_full_cloud_in_every_format_gets_the_command_lines_grasp() {
+    let server = TestServer::start(|_| {}).await;
+    let seed = 11;
+    let mut checked = 0;
+    for id in object_ids() {
+        for (extension, content_type, body) in full_cloud_in_every_format(&id) {
+            let what = format!("{id} as {extension}");
+            let file = server.dir.path().join(format!("{id}.{extension}"));
+            std::fs::write(&file, &body).expect("temporary file");
+            let expected = cli_answer("grasp", &file, seed);
+            let path = format!("/v1/grasp?seed={seed}&learn=false");
+            let response = server.post(&path, content_type, body).await;
+            assert_eq!(response.status(), 200, "{what}");
+            let answer = assert_documented("POST", "/v1/grasp", response).await;
+            let answer = without_timings(answer, &what);
+            assert_eq!(answer["source"], "search", "{what}");
+            assert_eq!(answer["experience_id"], Value::Null, "{what}: stored");
+            for field in ["grasp", "case", "object"] {
+                assert_eq!(
+                    answer[field], expected[field],
+                    "{what}: HTTP and command line differ in {field}"
+                );
+            }
             checked += 1;
         }
     }
