@@ -1,17 +1,26 @@
 //! Deadlines and cancellation over HTTP: planning past the deadline gets 503 within
-//! deadline + 100 ms and frees its worker; a client that goes away cancels its work.
+//! deadline + 100 ms and frees its worker, whether the deadline falls in the analysis or in
+//! the triplet search; a client that goes away cancels its work.
 //!
-//! Alone in its binary so that no other test's work competes for the two cores while the
-//! times are measured.
+//! Alone in its binary, and its tests one at a time, so that no other test's work competes
+//! for the two cores while the times are measured.
 
 mod http_support;
 
 use std::time::{Duration, Instant};
 
-use http_support::{TestServer, dense_torus, error_code};
+use http_support::{TestServer, data_file, dense_torus, error_code};
+use tokio::sync::{Mutex, MutexGuard};
+
+/// Taken by every test for its whole run: the times they measure assume the cores are theirs.
+async fn alone() -> MutexGuard<'static, ()> {
+    static CORES: Mutex<()> = Mutex::const_new(());
+    CORES.lock().await
+}
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn planning_past_the_deadline_gets_503_in_time_and_frees_the_pool() {
+    let _alone = alone().await;
     let torus = dense_torus();
     // How long the work takes without a deadline, for the record.
     let unhurried = TestServer::start(|_| {}).await;
@@ -80,8 +89,100 @@ async fn planning_past_the_deadline_gets_503_in_time_and_frees_the_pool() {
     server.stop().await;
 }
 
+/// Issue 6: a deadline that passes while the triplet search runs (10,000 samples with no
+/// early stop, on a 2,000-point dev cloud) cancels the search: 503 in time, worker free.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_deadline_that_passes_in_the_triplet_search_gets_503_in_time_and_frees_the_pool() {
+    let _alone = alone().await;
+    let duck = data_file("objects/duck/full.ply");
+    let long_search = "/v1/grasp?samples=10000&threshold=inf&learn=false";
+    // How long the request takes to reach the search (the whole analysis, and one sample),
+    // and how long 400 samples of the search take, for choosing a deadline in the search.
+    let unhurried = TestServer::start(|_| {}).await;
+    let mut to_search = Duration::ZERO;
+    for _ in 0..3 {
+        let started = Instant::now();
+        let response = unhurried
+            .post(
+                "/v1/grasp?samples=1&threshold=inf&learn=false",
+                "application/x-ply",
+                duck.clone(),
+            )
+            .await;
+        assert_eq!(response.status(), 200);
+        to_search = to_search.max(started.elapsed());
+    }
+    let response = unhurried
+        .post(
+            "/v1/grasp?samples=400&threshold=inf&learn=false",
+            "application/x-ply",
+            duck.clone(),
+        )
+        .await;
+    let body: serde_json::Value = response.json().await.unwrap();
+    let per_400 = Duration::from_secs_f64(body["timings_ms"]["grasp"].as_f64().unwrap() / 1e3);
+    unhurried.stop().await;
+
+    // Twice the slowest way to the search, so that the analysis is over when the deadline
+    // passes even on a loaded machine, and far less than the 10,000 samples need (25 × 400).
+    let deadline = to_search * 2 + Duration::from_millis(100);
+    let search = per_400 * 25;
+    eprintln!(
+        "duck: search reached after {to_search:?}, 10,000 samples ≈ {search:?}; deadline {deadline:?}"
+    );
+    assert!(
+        to_search + search > deadline * 3,
+        "the search must outlast the deadline: {search:?} of search, deadline {deadline:?}"
+    );
+    let server = TestServer::start(|c| {
+        c.workers = 1;
+        c.queue = 0;
+        c.deadline = deadline;
+    })
+    .await;
+    for _ in 0..3 {
+        let started = Instant::now();
+        let response = server
+            .post(long_search, "application/x-ply", duck.clone())
+            .await;
+        let answered = started.elapsed();
+        let (code, _) = error_code("POST", "/v1/grasp", response, 503).await;
+        assert_eq!(code, "deadline_exceeded");
+        assert!(
+            answered < deadline + Duration::from_millis(100),
+            "503 after {answered:?}"
+        );
+        // The search polls the flag before every sample, so the worker is back at once.
+        let freed = server.wait_until_idle(Duration::from_secs(2)).await;
+        eprintln!("503 after {answered:?}; worker free {freed:?} later");
+        assert!(
+            freed < Duration::from_millis(300),
+            "worker still busy {freed:?} after the 503"
+        );
+        let response = server
+            .post(
+                "/v1/grasp?learn=false",
+                "application/json",
+                br#"{"points": []}"#.to_vec(),
+            )
+            .await;
+        assert_eq!(
+            error_code("POST", "/v1/grasp", response, 422).await.0,
+            "empty_cloud"
+        );
+    }
+    assert_eq!(
+        server
+            .metric("graspd_rejections_total{reason=\"deadline\"}")
+            .await,
+        3.0
+    );
+    server.stop().await;
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_client_that_goes_away_cancels_its_work() {
+    let _alone = alone().await;
     let server = TestServer::start(|c| {
         c.workers = 1;
         c.queue = 0;
