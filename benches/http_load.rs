@@ -1,12 +1,15 @@
 //! Load benchmark of the HTTP service: the real server on 127.0.0.1:0 (temporary database),
 //! concurrent clients POSTing the dev `full` clouds in turn, requests/s and latency
-//! percentiles per route.
+//! percentiles per route (issue 6).
 //!
-//! `cargo bench --bench http_load` (release build). Bounded: `GRASPD_LOAD_REQUESTS`
-//! requests per route (default 240) from `GRASPD_LOAD_CLIENTS` clients (default 4), against
-//! `GRASPD_LOAD_WORKERS` workers (default 2) with a queue that holds every client, so that
-//! no request is refused and the figures are the server's throughput. Client and server
-//! share the machine's cores.
+//! `cargo bench --bench http_load` (release build). Routes: `/v1/analyze`, and
+//! `/v1/grasp?learn=false`, so that every grasp is a fresh search (analysis, segmentation
+//! where the object is complex, triplet search, hand) and nothing is stored between
+//! requests. Bounded: `GRASPD_LOAD_REQUESTS` requests per route (default 240) from
+//! `GRASPD_LOAD_CLIENTS` clients (default 4), against `GRASPD_LOAD_WORKERS` workers (default
+//! 2) with a queue that holds every client, so that no request is refused and the figures
+//! are the server's throughput; any answer but 200 fails the run. Client and server share
+//! the machine's cores.
 
 use std::net::SocketAddr;
 use std::sync::Arc;
@@ -127,20 +130,27 @@ fn main() {
             "graspd load: {requests} requests per route, {clients} clients, {workers} workers, {} dev full clouds (2,000 points, ASCII PLY) in turn",
             clouds.len()
         );
-        println!("{:<14} {:>9} {:>10} {:>10} {:>10}  statuses", "route", "req/s", "p50 ms", "p99 ms", "max ms");
-        for path in ["/v1/analyze", "/v1/grasp"] {
+        println!("{:<22} {:>9} {:>10} {:>10} {:>10}  statuses", "route", "req/s", "p50 ms", "p99 ms", "max ms");
+        let mut refused = Vec::new();
+        for path in ["/v1/analyze", "/v1/grasp?learn=false"] {
             let outcome = load(address, path, clouds.clone(), requests, clients).await;
             let ms = |d: Duration| d.as_secs_f64() * 1e3;
             println!(
-                "{path:<14} {:>9.1} {:>10.1} {:>10.1} {:>10.1}  {:?}",
+                "{path:<22} {:>9.1} {:>10.1} {:>10.1} {:>10.1}  {:?}",
                 outcome.latencies.len() as f64 / outcome.elapsed.as_secs_f64(),
                 ms(percentile(&outcome.latencies, 50.0)),
                 ms(percentile(&outcome.latencies, 99.0)),
                 ms(*outcome.latencies.last().expect("requests")),
                 outcome.statuses,
             );
+            if outcome.statuses.keys().any(|&status| status != 200) {
+                refused.push(path);
+            }
         }
         let _ = stop.send(());
         server.await.expect("server task").expect("server ran");
+        // Timings of error answers are not the figures of planning: fail rather than print
+        // them as if they were.
+        assert!(refused.is_empty(), "answers other than 200 on {refused:?}");
     });
 }
