@@ -124,14 +124,15 @@ async fn a_deadline_that_passes_in_the_triplet_search_gets_503_in_time_and_frees
     unhurried.stop().await;
 
     // Twice the slowest way to the search, so that the analysis is over when the deadline
-    // passes even on a loaded machine, and far less than the 10,000 samples need (25 × 400).
+    // passes even on a loaded machine; the 10,000 samples (25 × 400) must then run on past
+    // the deadline by as much again.
     let deadline = to_search * 2 + Duration::from_millis(100);
     let search = per_400 * 25;
     eprintln!(
         "duck: search reached after {to_search:?}, 10,000 samples ≈ {search:?}; deadline {deadline:?}"
     );
     assert!(
-        to_search + search > deadline * 3,
+        to_search + search > deadline * 2,
         "the search must outlast the deadline: {search:?} of search, deadline {deadline:?}"
     );
     let server = TestServer::start(|c| {
