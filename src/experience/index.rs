@@ -8,11 +8,17 @@
 //! sees either all of a committed batch or none of it. Candidates are `Arc`s: adapting them
 //! needs no lock.
 //!
-//! kiddo cannot split a bucket whose points all share one coordinate (33 equal descriptors):
-//! such an entry is kept in a short overflow list that every lookup scans.
+//! *Key.* A kd-tree prunes poorly in 49 dimensions (with 100,000 points only a dozen levels
+//! split, one coordinate each), so the tree is over a key of [`KEY`] coordinates of the
+//! descriptor: the invariants of orders 0 to 4 but F₁₁ (which the centring makes 0), where
+//! the shape's energy is. Distance in the key is a lower bound of the full distance, so the
+//! entries within the threshold in the key include every entry within it in full; each is
+//! then measured in full. The lookup is exact.
+//!
+//! kiddo cannot split a bucket whose points all share one coordinate (33 equal keys): such an
+//! entry is kept in a short overflow list that every lookup scans.
 
 use std::collections::HashMap;
-use std::num::NonZero;
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::{Arc, RwLock};
 
@@ -22,15 +28,12 @@ use kiddo::{Eytzinger, SquaredEuclidean};
 use super::{DESCRIPTOR_LEN, Experience, Reliability, StoredExperience};
 use crate::geometry::Real;
 
-type Point = [Real; DESCRIPTOR_LEN];
-type Tree = kiddo::KdTree<
-    Real,
-    u64,
-    Eytzinger,
-    VecOfArrays<Real, u64, DESCRIPTOR_LEN, 32>,
-    DESCRIPTOR_LEN,
-    32,
->;
+/// The descriptor coordinates the tree is over: F₀₀, F₂₀, F₂₂, F₃₁, F₃₃, F₄₀, F₄₂, F₄₄ (in
+/// the (n, l) order of [`crate::descriptor::invariant_indices`]).
+pub const KEY: [usize; 8] = [0, 2, 3, 4, 5, 6, 7, 8];
+
+type Key = [Real; KEY.len()];
+type Tree = kiddo::KdTree<Real, u64, Eytzinger, VecOfArrays<Real, u64, 8, 32>, 8, 32>;
 
 /// An entry as lookups see it: its content and its current outcome counts.
 #[derive(Debug)]
@@ -70,48 +73,58 @@ pub struct Candidate {
 #[derive(Default)]
 struct Inner {
     tree: Tree,
-    overflow: Vec<(u64, Point)>,
+    overflow: Vec<(u64, Key)>,
     entries: HashMap<i64, Arc<Indexed>>,
 }
 
-fn point(descriptor: &[Real]) -> Option<Point> {
-    descriptor.try_into().ok()
+fn key(descriptor: &[Real]) -> Option<Key> {
+    (descriptor.len() == DESCRIPTOR_LEN).then(|| KEY.map(|i| descriptor[i]))
+}
+
+fn squared_distance(a: &[Real], b: &[Real]) -> Real {
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
 }
 
 impl Inner {
-    fn nearest(&self, query: &Point, k: NonZero<usize>, max_distance: Real) -> Vec<Candidate> {
+    fn nearest(&self, descriptor: &[Real], k: usize, max_distance: Real) -> Vec<Candidate> {
+        let Some(query) = key(descriptor) else {
+            return Vec::new();
+        };
         let radius = max_distance * max_distance;
-        let mut found: Vec<(Real, u64)> = self
+        let in_key = self
             .tree
-            .query(query)
-            .nearest_n::<SquaredEuclidean<Real>>(k)
-            .within(radius)
+            .query(&query)
+            .within::<SquaredEuclidean<Real>>(radius)
+            .unsorted()
             .execute()
             .into_iter()
-            .map(|n| (n.distance, n.item))
+            .map(|n| n.item)
+            .chain(
+                self.overflow
+                    .iter()
+                    .filter(|(_, p)| squared_distance(p, &query) <= radius)
+                    .map(|(item, _)| *item),
+            );
+        let mut found: Vec<(Real, &Arc<Indexed>)> = in_key
+            .filter_map(|item| {
+                let entry = self.entries.get(&(item as i64))?;
+                let d = squared_distance(&entry.experience.descriptor, descriptor);
+                (d <= radius).then_some((d, entry))
+            })
             .collect();
-        for (item, p) in &self.overflow {
-            let d: Real = p.iter().zip(query).map(|(a, b)| (a - b) * (a - b)).sum();
-            if d <= radius {
-                found.push((d, *item));
-            }
-        }
-        found.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        found.truncate(k.get());
+        found.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.id.cmp(&b.1.id)));
+        found.truncate(k);
         found
             .into_iter()
-            .filter_map(|(d, item)| {
-                let entry = self.entries.get(&(item as i64))?.clone();
-                Some(Candidate {
-                    entry,
-                    distance: d.sqrt(),
-                })
+            .map(|(d, entry)| Candidate {
+                entry: entry.clone(),
+                distance: d.sqrt(),
             })
             .collect()
     }
 
     fn insert(&mut self, stored: StoredExperience) {
-        let Some(p) = point(&stored.experience.descriptor) else {
+        let Some(p) = key(&stored.experience.descriptor) else {
             return;
         };
         if self.entries.contains_key(&stored.id) {
@@ -132,7 +145,7 @@ impl Inner {
         let item = id as u64;
         if let Some(i) = self.overflow.iter().position(|(it, _)| *it == item) {
             self.overflow.swap_remove(i);
-        } else if let Some(p) = point(&entry.experience.descriptor) {
+        } else if let Some(p) = key(&entry.experience.descriptor) {
             self.tree.remove(&p, item);
         }
     }
@@ -195,10 +208,7 @@ impl ExperienceIndex {
     /// Up to `k` entries whose descriptors lie within `max_distance` of `descriptor`, nearest
     /// first (ties by id). Empty for a descriptor of the wrong length.
     pub fn nearest(&self, descriptor: &[Real], k: usize, max_distance: Real) -> Vec<Candidate> {
-        match (point(descriptor), NonZero::new(k)) {
-            (Some(query), Some(k)) => self.read().nearest(&query, k, max_distance),
-            _ => Vec::new(),
-        }
+        self.read().nearest(descriptor, k, max_distance)
     }
 
     /// Applies committed changes (the store's writer alone calls this).
@@ -218,6 +228,73 @@ impl ExperienceIndex {
                 Change::Insert(stored) => inner.insert(stored),
                 Change::Remove(id) => inner.remove(id),
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+    use crate::grasp::Contact;
+    use crate::planner::Case;
+
+    fn stored(id: i64, descriptor: Vec<Real>) -> StoredExperience {
+        let c = Contact::new(crate::geometry::Point::origin(), crate::geometry::Vector::x());
+        StoredExperience {
+            id,
+            content_hash: String::new(),
+            robot_id: None,
+            created_at: String::new(),
+            successes: 0,
+            failures: 0,
+            experience: Experience {
+                descriptor,
+                volume: 1.0,
+                center_of_mass: [0.0; 3],
+                principal_axes: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+                contacts: [c; 3],
+                quality: 0.1,
+                mu: 1.0,
+                planned_as: Case::UnknownSimple,
+            },
+        }
+    }
+
+    #[test]
+    fn lookups_equal_a_scan_and_equal_descriptors_do_not_break_the_tree() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut all: Vec<(i64, Vec<Real>)> = (1..=3000)
+            .map(|id| (id, (0..DESCRIPTOR_LEN).map(|_| rng.random::<Real>() * 0.05).collect()))
+            .collect();
+        // 40 copies of one descriptor: more than a bucket holds.
+        let first = all[0].1.clone();
+        all.extend((3001..=3040).map(|id| (id, first.clone())));
+        let index = ExperienceIndex::new(all.iter().map(|(id, d)| stored(*id, d.clone())));
+        assert_eq!(index.len(), all.len());
+        index.apply(vec![Change::Remove(5), Change::Remove(3002)]);
+        all.retain(|(id, _)| *id != 5 && *id != 3002);
+        for q in 0..50 {
+            let query = match q {
+                0 => all[0].1.clone(),
+                _ => (0..DESCRIPTOR_LEN).map(|_| rng.random::<Real>() * 0.05).collect(),
+            };
+            let radius = 0.11;
+            let mut scan: Vec<(Real, i64)> = all
+                .iter()
+                .map(|(id, d)| (squared_distance(d, &query).sqrt(), *id))
+                .filter(|(d, _)| *d <= radius)
+                .collect();
+            scan.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            scan.truncate(7);
+            let found: Vec<(Real, i64)> = index
+                .nearest(&query, 7, radius)
+                .iter()
+                .map(|c| (c.distance, c.entry.id))
+                .collect();
+            assert_eq!(found, scan, "query {q}");
         }
     }
 }
