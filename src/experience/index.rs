@@ -10,8 +10,9 @@
 //!
 //! *Key.* A kd-tree prunes poorly in 49 dimensions (with 100,000 points only a dozen levels
 //! split, one coordinate each), so the tree is over a key of [`KEY`] coordinates of the
-//! descriptor: the invariants of orders 0 to 4 but F₁₁ (which the centring makes 0), where
-//! the shape's energy is. Distance in the key is a lower bound of the full distance, so the
+//! descriptor: the first 17 invariants (orders 0 to 6, and F₇₁) but F₁₁ (which the
+//! centring makes 0), the low orders where the shape's energy is (8 coordinates prune too
+//! little, measured: 1.8 ms against 0.85 ms for 16 at 100,000 entries). Distance in the key is a lower bound of the full distance, so the
 //! entries within the threshold in the key include every entry within it in full; each is
 //! then measured in full. The lookup is exact.
 //!
@@ -28,12 +29,12 @@ use kiddo::{Eytzinger, SquaredEuclidean};
 use super::{DESCRIPTOR_LEN, Experience, Reliability, StoredExperience};
 use crate::geometry::Real;
 
-/// The descriptor coordinates the tree is over: F₀₀, F₂₀, F₂₂, F₃₁, F₃₃, F₄₀, F₄₂, F₄₄ (in
-/// the (n, l) order of [`crate::descriptor::invariant_indices`]).
-pub const KEY: [usize; 8] = [0, 2, 3, 4, 5, 6, 7, 8];
+/// The descriptor coordinates the tree is over: F₀₀ and F₂₀ … F₇₁ (indices in the (n, l)
+/// order of [`crate::descriptor::invariant_indices`]).
+pub const KEY: [usize; 16] = [0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16];
 
 type Key = [Real; KEY.len()];
-type Tree = kiddo::KdTree<Real, u64, Eytzinger, VecOfArrays<Real, u64, 8, 32>, 8, 32>;
+type Tree = kiddo::KdTree<Real, u64, Eytzinger, VecOfArrays<Real, u64, 16, 32>, 16, 32>;
 
 /// An entry as lookups see it: its content and its current outcome counts.
 #[derive(Debug)]
