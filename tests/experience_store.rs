@@ -289,11 +289,9 @@ async fn spawn_server(db: &Path, port: u16) -> std::process::Child {
 async fn a_killed_server_keeps_every_insert_it_answered() {
     // Real entries: the duck's planned grasp, its quality nudged so each line has its own
     // content hash.
-    let cloud = graspd::io::read_cloud_file(
-        &http_support::data_dir().join("objects/duck/full.ply"),
-        None,
-    )
-    .unwrap();
+    let cloud =
+        graspd::io::read_cloud_file(http_support::data_dir().join("objects/duck/full.ply"), None)
+            .unwrap();
     let mut options = PlanOptions::default();
     options.analyze.descriptor = Some(Default::default());
     let planned = plan(&cloud, &options, &Cancel::new()).unwrap();

@@ -155,7 +155,7 @@ impl Inner {
 /// A change the writer applies after its transaction committed.
 #[derive(Debug, Clone)]
 pub enum Change {
-    Insert(StoredExperience),
+    Insert(Box<StoredExperience>),
     Remove(i64),
     Outcome { id: i64, success: bool },
 }
@@ -226,7 +226,7 @@ impl ExperienceIndex {
                         counter.fetch_add(1, Ordering::Relaxed);
                     }
                 }
-                Change::Insert(stored) => inner.insert(stored),
+                Change::Insert(stored) => inner.insert(*stored),
                 Change::Remove(id) => inner.remove(id),
             }
         }
@@ -243,7 +243,10 @@ mod tests {
     use crate::planner::Case;
 
     fn stored(id: i64, descriptor: Vec<Real>) -> StoredExperience {
-        let c = Contact::new(crate::geometry::Point::origin(), crate::geometry::Vector::x());
+        let c = Contact::new(
+            crate::geometry::Point::origin(),
+            crate::geometry::Vector::x(),
+        );
         StoredExperience {
             id,
             content_hash: String::new(),
@@ -268,7 +271,14 @@ mod tests {
     fn lookups_equal_a_scan_and_equal_descriptors_do_not_break_the_tree() {
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         let mut all: Vec<(i64, Vec<Real>)> = (1..=3000)
-            .map(|id| (id, (0..DESCRIPTOR_LEN).map(|_| rng.random::<Real>() * 0.05).collect()))
+            .map(|id| {
+                (
+                    id,
+                    (0..DESCRIPTOR_LEN)
+                        .map(|_| rng.random::<Real>() * 0.05)
+                        .collect(),
+                )
+            })
             .collect();
         // 40 copies of one descriptor: more than a bucket holds.
         let first = all[0].1.clone();
@@ -280,7 +290,9 @@ mod tests {
         for q in 0..50 {
             let query = match q {
                 0 => all[0].1.clone(),
-                _ => (0..DESCRIPTOR_LEN).map(|_| rng.random::<Real>() * 0.05).collect(),
+                _ => (0..DESCRIPTOR_LEN)
+                    .map(|_| rng.random::<Real>() * 0.05)
+                    .collect(),
             };
             let radius = 0.11;
             let mut scan: Vec<(Real, i64)> = all

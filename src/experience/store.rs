@@ -112,7 +112,7 @@ impl ExperienceStore {
     ) -> Result<Inserted, StoreError> {
         experience.validate()?;
         self.ask(|reply| Command::Insert {
-            experience,
+            experience: Box::new(experience),
             robot_id,
             reply,
         })

@@ -23,7 +23,7 @@ type Reply<T> = oneshot::Sender<Result<T, StoreError>>;
 #[derive(Debug)]
 pub(super) enum Command {
     Insert {
-        experience: Experience,
+        experience: Box<Experience>,
         robot_id: Option<String>,
         reply: Reply<Inserted>,
     },
@@ -126,7 +126,7 @@ async fn write(
             } => {
                 let (inserted, stored) =
                     insert(&mut tx, experience, robot_id.as_deref(), None).await?;
-                changes.extend(stored.map(Change::Insert));
+                changes.extend(stored.map(|s| Change::Insert(Box::new(s))));
                 Answer::Inserted(inserted)
             }
             Command::Import { entries, .. } => {
@@ -143,7 +143,7 @@ async fn write(
                         false => report.already_present += 1,
                     }
                     report.ids.push(inserted.id);
-                    changes.extend(stored.map(Change::Insert));
+                    changes.extend(stored.map(|s| Change::Insert(Box::new(s))));
                 }
                 Answer::Imported(report)
             }
