@@ -68,9 +68,10 @@ fn every_reference_resolves_and_every_operation_documents_its_answers() {
             operation["operationId"].is_string(),
             "{method} {path}: operationId"
         );
+        let success = if method == "DELETE" { "204" } else { "200" };
         assert!(
-            operation["responses"]["200"].is_object(),
-            "{method} {path}: 200"
+            operation["responses"][success].is_object(),
+            "{method} {path}: {success}"
         );
         if method == "POST" {
             assert!(
@@ -105,6 +106,19 @@ fn the_schemas_refuse_what_they_do_not_describe() {
     assert!(!http_support::violations(&schema("Error"), &error).is_empty());
 }
 
+/// An experience entry as `GET /v1/experiences/{id}` shows it.
+fn experience_example() -> Value {
+    let v3 = serde_json::json!([0.0, 0.0, 1.0]);
+    let contact = serde_json::json!({"position": v3, "normal": v3});
+    serde_json::json!({"id": 1, "content_hash": "0".repeat(64), "robot_id": null,
+        "created_at": "2026-12-12T12:00:00.000Z", "successes": 0, "failures": 0,
+        "descriptor": vec![0.1; 49], "volume": 1e-4, "center_of_mass": v3,
+        "principal_axes": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        "contacts": [contact, contact, contact], "quality": 0.15, "mu": 1.0,
+        "planned_as": "unknown_complex",
+        "reliability": {"success_probability": 0.667, "passed_over": false}})
+}
+
 /// A value of each named schema, so that compiling and checking it exercises the schema.
 fn schema_example(name: &str) -> Value {
     let v3 = serde_json::json!([0.0, 0.0, 1.0]);
@@ -126,7 +140,12 @@ fn schema_example(name: &str) -> Value {
         "PartMeasures" => {
             serde_json::json!({"volume": 1.0, "center_of_mass": v3, "hull_volume": 1.0, "convexity": 1.0, "faces": 4})
         }
-        "Contact" => serde_json::json!({"position": v3, "normal": v3}),
+        "Contact" | "ExperienceContact" => serde_json::json!({"position": v3, "normal": v3}),
+        "Experience" => experience_example(),
+        "ExperiencePage" => {
+            serde_json::json!({"experiences": [experience_example()], "next_after": null})
+        }
+        "ImportReport" => serde_json::json!({"imported": 1, "already_present": 0, "ids": [1]}),
         "Hand" => {
             serde_json::json!({"kind": "barrett", "position": v3, "orientation": [1.0, 0.0, 0.0, 0.0],
                                       "spread": 0.1, "extension": 0.05, "collision_free": true})
@@ -149,7 +168,7 @@ fn schema_example(name: &str) -> Value {
                 }
                 "GraspResponse" => {
                     serde_json::json!({"case": "unknown_simple", "source": "search", "experience_id": 1,
-                    "grasp": schema_example("Grasp"), "object": object, "timings_ms": {"total": 1.0}})
+                    "stored": true, "grasp": schema_example("Grasp"), "object": object, "timings_ms": {"total": 1.0}})
                 }
                 other => panic!("no example for schema {other}: add one"),
             }
@@ -162,7 +181,7 @@ async fn every_documented_route_is_served_and_its_answers_validate() {
     let server = TestServer::start(|_| {}).await;
     assert_documented("GET", "/healthz", server.get("/healthz").await).await;
     let ready = assert_documented("GET", "/readyz", server.get("/readyz").await).await;
-    assert_eq!(ready["migrations"], 1);
+    assert_eq!(ready["migrations"], 2);
 
     let served = server.get("/openapi.yaml").await;
     assert_eq!(served.status(), 200);
@@ -223,6 +242,7 @@ async fn every_documented_route_is_served_and_its_answers_validate() {
     for (method, path) in documented_operations() {
         let request = match method.as_str() {
             "GET" => server.client.get(server.url(&path)),
+            "DELETE" => server.client.delete(server.url(&path)),
             _ => server
                 .client
                 .post(server.url(&path))
