@@ -8,6 +8,7 @@
 use std::num::NonZero;
 
 use kiddo::SquaredEuclidean;
+use rayon::prelude::*;
 
 use super::neighbours::kd_tree;
 use crate::geometry::{PointCloud, Real, TriMesh};
@@ -41,9 +42,10 @@ pub fn denoise(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usi
     };
     let tree = kd_tree(cloud.points());
     let with_self = k.saturating_add(1);
+    // Each point's query is independent: in parallel (the order of the answers is kept).
     let sums: Vec<Real> = cloud
         .points()
-        .iter()
+        .par_iter()
         .map(|p| {
             tree.query(&[p.x, p.y, p.z])
                 .nearest_n::<SquaredEuclidean<f64>>(with_self)

@@ -10,6 +10,7 @@
 use std::num::NonZero;
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use rayon::prelude::*;
 use nalgebra::{Matrix3, SymmetricEigen};
 
 use super::neighbours::kd_tree;
@@ -50,7 +51,7 @@ fn local_planes(
     k: NonZero<usize>,
 ) -> Vec<(Point, Vector, Real)> {
     points
-        .iter()
+        .par_iter()
         .map(|p| {
             let neighbours = tree
                 .query(&[p.x, p.y, p.z])
