@@ -47,45 +47,7 @@ async fn planning_past_the_deadline_gets_503_in_time_and_frees_the_pool() {
         c.deadline = deadline;
     })
     .await;
-    for _ in 0..3 {
-        let started = Instant::now();
-        let response = server
-            .post("/v1/analyze", "application/x-ply", torus.clone())
-            .await;
-        let answered = started.elapsed();
-        let (code, _) = error_code("POST", "/v1/analyze", response, 503).await;
-        assert_eq!(code, "deadline_exceeded");
-        assert!(
-            answered < deadline + Duration::from_millis(100),
-            "503 after {answered:?}"
-        );
-        // The worker stops at the planner's next check and gives its place back.
-        let freed = server.wait_until_idle(Duration::from_secs(2)).await;
-        eprintln!("503 after {answered:?}; worker free {freed:?} later");
-        assert!(
-            freed < Duration::from_millis(300),
-            "worker still busy {freed:?} after the 503"
-        );
-        // Free: with one worker and no queue, a quick request is admitted (and refused for
-        // what it is, not for a busy server).
-        let response = server
-            .post(
-                "/v1/analyze",
-                "application/json",
-                br#"{"points": []}"#.to_vec(),
-            )
-            .await;
-        assert_eq!(
-            error_code("POST", "/v1/analyze", response, 422).await.0,
-            "empty_cloud"
-        );
-    }
-    assert_eq!(
-        server
-            .metric("graspd_rejections_total{reason=\"deadline\"}")
-            .await,
-        3.0
-    );
+    three_deadline_misses(&server, "/v1/analyze", "/v1/analyze", &torus, deadline).await;
     server.stop().await;
 }
 
@@ -141,43 +103,7 @@ async fn a_deadline_that_passes_in_the_triplet_search_gets_503_in_time_and_frees
         c.deadline = deadline;
     })
     .await;
-    for _ in 0..3 {
-        let started = Instant::now();
-        let response = server
-            .post(long_search, "application/x-ply", duck.clone())
-            .await;
-        let answered = started.elapsed();
-        let (code, _) = error_code("POST", "/v1/grasp", response, 503).await;
-        assert_eq!(code, "deadline_exceeded");
-        assert!(
-            answered < deadline + Duration::from_millis(100),
-            "503 after {answered:?}"
-        );
-        // The search polls the flag before every sample, so the worker is back at once.
-        let freed = server.wait_until_idle(Duration::from_secs(2)).await;
-        eprintln!("503 after {answered:?}; worker free {freed:?} later");
-        assert!(
-            freed < Duration::from_millis(300),
-            "worker still busy {freed:?} after the 503"
-        );
-        let response = server
-            .post(
-                "/v1/grasp?learn=false",
-                "application/json",
-                br#"{"points": []}"#.to_vec(),
-            )
-            .await;
-        assert_eq!(
-            error_code("POST", "/v1/grasp", response, 422).await.0,
-            "empty_cloud"
-        );
-    }
-    assert_eq!(
-        server
-            .metric("graspd_rejections_total{reason=\"deadline\"}")
-            .await,
-        3.0
-    );
+    three_deadline_misses(&server, "/v1/grasp", long_search, &duck, deadline).await;
     server.stop().await;
 }
 
@@ -220,4 +146,50 @@ async fn a_client_that_goes_away_cancels_its_work() {
     );
     assert_eq!(server.get("/healthz").await.status(), 200);
     server.stop().await;
+}
+
+/// Three requests of `path` with `body`, each over the `deadline`: each a 503
+/// `deadline_exceeded` within deadline + 100 ms, the worker free again right after (a quick
+/// request to `route` is admitted), and the three counted.
+async fn three_deadline_misses(
+    server: &TestServer,
+    route: &str,
+    path: &str,
+    body: &[u8],
+    deadline: Duration,
+) {
+    for _ in 0..3 {
+        let started = Instant::now();
+        let response = server.post(path, "application/x-ply", body.to_vec()).await;
+        let answered = started.elapsed();
+        let (code, _) = error_code("POST", route, response, 503).await;
+        assert_eq!(code, "deadline_exceeded");
+        assert!(
+            answered < deadline + Duration::from_millis(100),
+            "503 after {answered:?}"
+        );
+        // The worker stops at the planner's next check and gives its place back.
+        let freed = server.wait_until_idle(Duration::from_secs(2)).await;
+        eprintln!("503 after {answered:?}; worker free {freed:?} later");
+        assert!(
+            freed < Duration::from_millis(300),
+            "worker still busy {freed:?} after the 503"
+        );
+        // Free: with one worker and no queue, a quick request is admitted (and refused for
+        // what it is, not for a busy server).
+        let quick =
+            format!("{route}?learn=false").replace("/v1/analyze?learn=false", "/v1/analyze");
+        let empty = br#"{"points": []}"#.to_vec();
+        let response = server.post(&quick, "application/json", empty).await;
+        assert_eq!(
+            error_code("POST", route, response, 422).await.0,
+            "empty_cloud"
+        );
+    }
+    assert_eq!(
+        server
+            .metric("graspd_rejections_total{reason=\"deadline\"}")
+            .await,
+        3.0
+    );
 }

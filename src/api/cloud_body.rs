@@ -47,11 +47,7 @@ impl<Q: PlanningQuery> FromRequest<AppState> for PlanningRequest<Q> {
     async fn from_request(request: Request, state: &AppState) -> Result<Self, ApiError> {
         let limit = state.max_body_bytes;
         let (parts, body) = request.into_parts();
-        let declared = parts
-            .headers
-            .get(CONTENT_LENGTH)
-            .and_then(|v| v.to_str().ok())
-            .and_then(|v| v.parse::<u64>().ok());
+        let declared = declared_length(&parts);
         if declared.is_some_and(|length| length > limit as u64) {
             return Err(ApiError::BodyTooLarge { limit });
         }
@@ -102,16 +98,21 @@ pub async fn read_data_body(
             expected: accepted.join(", "),
         });
     }
-    let declared = parts
-        .headers
-        .get(CONTENT_LENGTH)
-        .and_then(|v| v.to_str().ok())
-        .and_then(|v| v.parse::<u64>().ok());
+    let declared = declared_length(&parts);
     if declared.is_some_and(|length| length > limit as u64) {
         tokio::spawn(discard(body, limit));
         return Err(ApiError::BodyTooLarge { limit });
     }
     read_limited(body, limit, declared.unwrap_or(0) as usize).await
+}
+
+/// The request's `Content-Length`, when it declares one.
+fn declared_length(parts: &Parts) -> Option<u64> {
+    parts
+        .headers
+        .get(CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.parse::<u64>().ok())
 }
 
 /// The cloud format named by the request's `Content-Type`.

@@ -10,8 +10,8 @@
 use std::num::NonZero;
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
-use rayon::prelude::*;
 use nalgebra::{Matrix3, SymmetricEigen};
+use rayon::prelude::*;
 
 use super::neighbours::kd_tree;
 use crate::geometry::{Point, PointCloud, Real, Vector};

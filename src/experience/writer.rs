@@ -148,34 +148,23 @@ async fn write(
                 Answer::Imported(report)
             }
             Command::Delete { id, .. } => {
-                let done = sqlx::query("DELETE FROM experience WHERE id = ?")
-                    .bind(id)
-                    .execute(&mut *tx)
-                    .await?
-                    .rows_affected()
-                    > 0;
-                if done {
-                    changes.push(Change::Remove(*id));
-                }
+                let query = sqlx::query("DELETE FROM experience WHERE id = ?").bind(id);
+                let done = query.execute(&mut *tx).await?.rows_affected() > 0;
+                changes.extend(done.then_some(Change::Remove(*id)));
                 Answer::Found(done)
             }
             Command::Outcome { id, success, .. } => {
-                let done = sqlx::query(
+                let query = sqlx::query(
                     "UPDATE experience SET successes = successes + ?1, \
                      failures = failures + 1 - ?1 WHERE id = ?2",
                 )
                 .bind(*success as i64)
-                .bind(id)
-                .execute(&mut *tx)
-                .await?
-                .rows_affected()
-                    > 0;
-                if done {
-                    changes.push(Change::Outcome {
-                        id: *id,
-                        success: *success,
-                    });
-                }
+                .bind(id);
+                let done = query.execute(&mut *tx).await?.rows_affected() > 0;
+                changes.extend(done.then_some(Change::Outcome {
+                    id: *id,
+                    success: *success,
+                }));
                 Answer::Found(done)
             }
         };
