@@ -177,10 +177,12 @@ async fn three_deadline_misses(
         );
         // Free: with one worker and no queue, a quick request is admitted (and refused for
         // what it is, not for a busy server).
-        let quick =
-            format!("{route}?learn=false").replace("/v1/analyze?learn=false", "/v1/analyze");
+        let quick = match route {
+            "/v1/grasp" => "/v1/grasp?learn=false",
+            other => other,
+        };
         let empty = br#"{"points": []}"#.to_vec();
-        let response = server.post(&quick, "application/json", empty).await;
+        let response = server.post(quick, "application/json", empty).await;
         assert_eq!(
             error_code("POST", route, response, 422).await.0,
             "empty_cloud"
