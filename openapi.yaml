@@ -61,6 +61,8 @@ paths:
                 $ref: '#/components/schemas/GraspResponse'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -89,6 +91,8 @@ paths:
                 $ref: '#/components/schemas/AnalyzeResponse'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -188,6 +192,8 @@ paths:
                 $ref: '#/components/schemas/Experience'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '404':
           $ref: '#/components/responses/NotFound'
         '413':
@@ -235,6 +241,8 @@ paths:
                 $ref: '#/components/schemas/ImportReport'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -410,6 +418,12 @@ components:
         application/json:
           schema:
             $ref: '#/components/schemas/Error'
+    RequestTimeout:
+      description: The body did not arrive within the server's deadline (`body_timeout`); the request's place is given up.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
     PayloadTooLarge:
       description: The body is larger than the server's limit (`body_too_large`); the server stops reading it.
       content:
@@ -497,6 +511,7 @@ components:
         - malformed_cloud
         - body_read_failed
         - body_too_large
+        - body_timeout
         - unsupported_media_type
         - invalid_parameter
         - empty_cloud

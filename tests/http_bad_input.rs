@@ -338,3 +338,48 @@ async fn the_default_limit_takes_a_two_million_point_binary_ply() {
     assert!(answer.starts_with("HTTP/1.1 413"), "{answer}");
     server.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_body_that_stops_coming_gets_408_and_gives_its_place_up() {
+    let deadline = Duration::from_millis(300);
+    let server = TestServer::start(|c| {
+        c.workers = 1;
+        c.queue = 0;
+        c.deadline = deadline;
+    })
+    .await;
+    let address = server.address;
+    // 1,000 bytes declared, 10 sent, then nothing: the one place on the pool is taken.
+    let stalled = tokio::task::spawn_blocking(move || {
+        let started = Instant::now();
+        let mut stream = TcpStream::connect(address).unwrap();
+        stream
+            .set_read_timeout(Some(Duration::from_secs(5)))
+            .unwrap();
+        let head = "POST /v1/analyze HTTP/1.1\r\nHost: x\r\nContent-Type: text/plain\r\nContent-Length: 1000\r\n\r\n0 0 0\n1 0 ";
+        stream.write_all(head.as_bytes()).unwrap();
+        let mut answer = vec![0; 4096];
+        let n = stream.read(&mut answer).unwrap_or(0);
+        (
+            String::from_utf8_lossy(&answer[..n]).into_owned(),
+            started.elapsed(),
+        )
+    });
+    let (answer, took) = stalled.await.unwrap();
+    assert!(answer.starts_with("HTTP/1.1 408"), "{answer}");
+    assert!(answer.contains("\"code\":\"body_timeout\""), "{answer}");
+    assert!(took < deadline + Duration::from_millis(500), "{took:?}");
+    // The place is free again: the next request is admitted (and refused for its cloud).
+    let response = server
+        .post(
+            "/v1/analyze",
+            "application/json",
+            br#"{"points": []}"#.to_vec(),
+        )
+        .await;
+    assert_eq!(
+        error_code("POST", "/v1/analyze", response, 422).await.0,
+        "empty_cloud"
+    );
+    server.stop().await;
+}

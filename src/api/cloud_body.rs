@@ -1,6 +1,7 @@
 //! The request of a planning route, taken apart in the order that keeps the server cheap to
 //! refuse: query (422), `Content-Type` (415), a place on the worker pool (503), and only then
-//! the body, read frame by frame up to the body limit (413 past it, without reading on).
+//! the body, read frame by frame up to the body limit (413 past it, without reading on) and
+//! within the server's deadline (408 past it: a slow sender does not keep its place).
 //!
 //! The body is read here rather than by axum's `Bytes` extractor so that a declared
 //! `Content-Length` over the limit is refused before a byte is read and a chunked body is
@@ -62,7 +63,9 @@ impl<Q: PlanningQuery> FromRequest<AppState> for PlanningRequest<Q> {
                 return Err(error);
             }
         };
-        let body = read_limited(body, limit, declared.unwrap_or(0) as usize).await?;
+        let patience = state.service.pool().config().deadline;
+        let expected = declared.unwrap_or(0) as usize;
+        let body = read_limited(body, limit, expected, patience).await?;
         Ok(Self {
             query,
             format,
@@ -73,12 +76,14 @@ impl<Q: PlanningQuery> FromRequest<AppState> for PlanningRequest<Q> {
 }
 
 /// The whole body of a data route (not a planning one): its `Content-Type` one of
-/// `accepted` (415 otherwise), read up to `limit` bytes (413 past it).
+/// `accepted` (415 otherwise), read up to the body limit (413 past it) within the deadline
+/// (408 past it).
 pub async fn read_data_body(
     request: Request,
-    limit: usize,
+    state: &AppState,
     accepted: &[&str],
 ) -> Result<Bytes, ApiError> {
+    let limit = state.max_body_bytes;
     let (parts, body) = request.into_parts();
     let content_type = parts
         .headers
@@ -103,7 +108,8 @@ pub async fn read_data_body(
         tokio::spawn(discard(body, limit));
         return Err(ApiError::BodyTooLarge { limit });
     }
-    read_limited(body, limit, declared.unwrap_or(0) as usize).await
+    let patience = state.service.pool().config().deadline;
+    read_limited(body, limit, declared.unwrap_or(0) as usize, patience).await
 }
 
 /// The request's `Content-Length`, when it declares one.
@@ -127,19 +133,30 @@ fn cloud_format(parts: &Parts) -> Result<CloudFormat, ApiError> {
         .ok_or(ApiError::UnsupportedMediaType { content_type })
 }
 
-/// Reads `body` to its end or until it passes `limit` bytes.
-async fn read_limited(mut body: Body, limit: usize, expected: usize) -> Result<Bytes, ApiError> {
-    let mut buffer = BytesMut::with_capacity(expected.min(limit));
-    while let Some(frame) = body.frame().await {
-        let frame = frame.map_err(|e| ApiError::BodyRead(e.to_string()))?;
-        if let Ok(data) = frame.into_data() {
-            if buffer.len() + data.len() > limit {
-                return Err(ApiError::BodyTooLarge { limit });
+/// Reads `body` to its end or until it passes `limit` bytes, within `patience`: a client that
+/// sends too slowly gives its place up (408) instead of holding it.
+async fn read_limited(
+    mut body: Body,
+    limit: usize,
+    expected: usize,
+    patience: Duration,
+) -> Result<Bytes, ApiError> {
+    let read = async {
+        let mut buffer = BytesMut::with_capacity(expected.min(limit));
+        while let Some(frame) = body.frame().await {
+            let frame = frame.map_err(|e| ApiError::BodyRead(e.to_string()))?;
+            if let Ok(data) = frame.into_data() {
+                if buffer.len() + data.len() > limit {
+                    return Err(ApiError::BodyTooLarge { limit });
+                }
+                buffer.extend_from_slice(&data);
             }
-            buffer.extend_from_slice(&data);
         }
-    }
-    Ok(buffer.freeze())
+        Ok(buffer.freeze())
+    };
+    tokio::time::timeout(patience, read)
+        .await
+        .map_err(|_| ApiError::BodyTimeout { patience })?
 }
 
 /// Reads and drops `body`, at most `limit` bytes and [`DISCARD_PATIENCE`].

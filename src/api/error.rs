@@ -42,6 +42,9 @@ pub enum ApiError {
     /// The body is larger than `--max-body-mb`.
     #[error("request body is larger than the limit of {limit} bytes")]
     BodyTooLarge { limit: usize },
+    /// The body did not arrive within the deadline.
+    #[error("the request body did not arrive within {} ms", patience.as_millis())]
+    BodyTimeout { patience: std::time::Duration },
     /// The body could not be received (the client stopped sending).
     #[error("reading the request body: {0}")]
     BodyRead(String),
@@ -95,6 +98,7 @@ impl ApiError {
             Self::InvalidParameter { .. } => (S::UNPROCESSABLE_ENTITY, "invalid_parameter"),
             Self::BodyTooLarge { .. } => (S::PAYLOAD_TOO_LARGE, "body_too_large"),
             Self::BodyRead(_) => (S::BAD_REQUEST, "body_read_failed"),
+            Self::BodyTimeout { .. } => (S::REQUEST_TIMEOUT, "body_timeout"),
             Self::NotReady(_) => (S::SERVICE_UNAVAILABLE, "not_ready"),
             Self::NotFound(_) => (S::NOT_FOUND, "not_found"),
             Self::MethodNotAllowed { .. } => (S::METHOD_NOT_ALLOWED, "method_not_allowed"),

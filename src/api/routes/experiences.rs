@@ -105,7 +105,7 @@ pub async fn outcome(
     request: Request,
 ) -> Result<Json<ExperienceJson>, ApiError> {
     let id = entry_id(&id)?;
-    let body = read_data_body(request, state.max_body_bytes, &["application/json"]).await?;
+    let body = read_data_body(request, &state, &["application/json"]).await?;
     let outcome: Outcome = serde_json::from_slice(&body)
         .map_err(|e| ApiError::InvalidBody(format!("expected {{\"success\": true|false}}: {e}")))?;
     Ok(Json(
@@ -144,15 +144,11 @@ pub async fn import(
     State(state): State<AppState>,
     request: Request,
 ) -> Result<Json<ImportReport>, ApiError> {
-    let body = read_data_body(
-        request,
-        state.max_body_bytes,
-        &[
-            "application/x-ndjson",
-            "application/jsonl",
-            "application/json",
-        ],
-    )
-    .await?;
+    let ndjson = [
+        "application/x-ndjson",
+        "application/jsonl",
+        "application/json",
+    ];
+    let body = read_data_body(request, &state, &ndjson).await?;
     Ok(Json(state.service.import_experiences(&body).await?))
 }
