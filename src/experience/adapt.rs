@@ -1,9 +1,10 @@
 //! Carrying a stored triplet over to a new object (paper IV-B, SPEC.md step 14): read it in
-//! the new object's normalised frame under each of the four axis-sign choices, snap each
-//! contact to the nearest point of the new surface (taking that face's outward normal), and
-//! re-score with eps_L1 and the hand check. The best of the four is the adapted grasp.
+//! the new object's normalised frame under each reading of its principal axes (the four
+//! axis-sign choices, and the swaps of axes whose moments tie), snap each contact to the
+//! nearest point of the new surface (taking that face's outward normal), and re-score with
+//! eps_L1 and the hand check. The best reading gives the adapted grasp.
 
-use super::{AXIS_SIGNS, Experience, ShapeFrame};
+use super::{Experience, ShapeFrame};
 use crate::geometry::{Point, Real};
 use crate::grasp::{
     Contact, Grasp, GraspOptions, HandConfig, HandKind, SurfaceRays, barrett_config,
@@ -17,6 +18,8 @@ pub const RETAINED_QUALITY: Real = 0.8;
 pub struct AdaptTarget<'a> {
     /// Its normalised frame.
     pub frame: ShapeFrame,
+    /// Its principal moments, in the order of the frame's axes.
+    pub moments: [Real; 3],
     /// Its closed mesh, ready for nearest-point, ray and collision queries.
     pub surface: &'a SurfaceRays,
     /// ρ, the torque radius (SPEC.md step 12), metres.
@@ -32,15 +35,14 @@ pub fn acceptance(stored_quality: Real, threshold: Real) -> Real {
     RETAINED_QUALITY * threshold.min(stored_quality)
 }
 
-/// The stored triplet of `stored` on `target`: the best of the four axis-sign choices (a
+/// The stored triplet of `stored` on `target`: the best of the frame's readings (a
 /// collision-free hand first when `options.hand` asks for one, then the highest eps_L1), with
-/// the friction of `options`. `None` when no choice gives three distinct contacts.
+/// the friction of `options`. `None` when no reading gives three distinct contacts.
 pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) -> Option<Grasp> {
     let mut scratch = Vec::new();
     let center = target.frame.center;
     let mut best: Option<(bool, Grasp)> = None;
-    for signs in AXIS_SIGNS {
-        let frame = target.frame.with_signs(signs);
+    for frame in target.frame.readings(target.moments) {
         let contacts = stored.contacts.map(|local| {
             let guess = frame.to_world(&local);
             let (position, face) = target.surface.nearest(&guess.position);

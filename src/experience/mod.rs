@@ -7,8 +7,9 @@
 //!   principal axes, centre of mass, the triplet in the object's normalised frame, quality.
 //!   Hand-independent: no hand configuration is stored.
 //! - [`ShapeFrame`]: that normalised frame (centre of mass, principal axes, volume^⅓).
-//! - [`adapt`]: a stored triplet read in a new object's frame under each axis-sign choice,
-//!   snapped to the new surface and re-scored.
+//! - [`adapt`]: a stored triplet read in a new object's frame under each reading of its axes
+//!   (signs, and the order of axes whose moments tie), snapped to the new surface and
+//!   re-scored.
 //! - [`Reliability`]: a Beta posterior on the outcomes robots report; unreliable entries are
 //!   passed over.
 //! - [`ExperienceIndex`]: the kd-tree (kiddo) over the descriptors; lookups never wait for
@@ -27,5 +28,5 @@ pub use adapt::{AdaptTarget, RETAINED_QUALITY, acceptance, accepted, adapt};
 pub use entry::{DESCRIPTOR_LEN, EntryError, Experience, StoredExperience};
 pub use index::{Candidate, Change, ExperienceIndex, Indexed};
 pub use reliability::{PRIOR_FAILURES, PRIOR_SUCCESSES, Reliability};
-pub use shape_frame::{AXIS_SIGNS, ShapeFrame};
+pub use shape_frame::{AXIS_SIGNS, MOMENT_TIE, ShapeFrame};
 pub use store::{ExperienceStore, ImportReport, Inserted, Page, StoreError};

@@ -17,6 +17,10 @@ pub const AXIS_SIGNS: [[Real; 3]; 4] = [
     [-1.0, -1.0, 1.0],
 ];
 
+/// Two principal moments closer than this (relative to the larger) leave the order of their
+/// axes to the sampling: a rescan may swap them.
+pub const MOMENT_TIE: Real = 0.15;
+
 /// An object's normalised frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShapeFrame {
@@ -55,6 +59,41 @@ impl ShapeFrame {
         Self { axes, ..*self }
     }
 
+    /// Every right-handed reading of this frame that its principal moments allow: the four
+    /// sign choices of [`AXIS_SIGNS`], and, where two moments tie within [`MOMENT_TIE`], the
+    /// frames with those axes swapped (one axis negated to stay right-handed). The frame
+    /// itself comes first.
+    pub fn readings(&self, moments: [Real; 3]) -> Vec<Self> {
+        let tie = |a: usize, b: usize| {
+            (moments[a] - moments[b]).abs() <= MOMENT_TIE * moments[a].abs().max(moments[b].abs())
+        };
+        const ORDERS: [[usize; 3]; 6] = [
+            [0, 1, 2],
+            [1, 0, 2],
+            [0, 2, 1],
+            [2, 1, 0],
+            [1, 2, 0],
+            [2, 0, 1],
+        ];
+        let mut frames = Vec::new();
+        for order in ORDERS {
+            // Every axis goes to one it ties with (or stays).
+            if !(0..3).all(|i| order[i] == i || tie(i, order[i])) {
+                continue;
+            }
+            let mut axes = self.axes;
+            for (i, &from) in order.iter().enumerate() {
+                axes.set_row(i, &self.axes.row(from));
+            }
+            if axes.determinant() < 0.0 {
+                axes.set_row(2, &(-axes.row(2)));
+            }
+            let permuted = Self { axes, ..*self };
+            frames.extend(AXIS_SIGNS.map(|signs| permuted.with_signs(signs)));
+        }
+        frames
+    }
+
     /// A contact of the object, in this frame (dimensionless position, unit normal).
     pub fn to_local(&self, contact: &Contact) -> Contact {
         Contact::new(
@@ -87,6 +126,22 @@ mod tests {
         let back = frame.to_world(&local);
         assert!((back.position - c.position).norm() < 1e-12);
         assert!((back.normal - c.normal).norm() < 1e-12);
+    }
+
+    #[test]
+    fn tied_moments_add_the_swapped_readings() {
+        let frame = ShapeFrame::new(
+            [0.0; 3],
+            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            1.0,
+        );
+        assert_eq!(frame.readings([1.0, 2.0, 4.0]).len(), 4);
+        assert_eq!(frame.readings([1.0, 1.1, 4.0]).len(), 8);
+        assert_eq!(frame.readings([1.0, 1.0, 1.0]).len(), 24);
+        for f in frame.readings([1.0, 1.0, 1.0]) {
+            assert!((f.axes.determinant() - 1.0).abs() < 1e-12);
+        }
+        assert_eq!(frame.readings([1.0, 2.0, 4.0])[0], frame);
     }
 
     #[test]

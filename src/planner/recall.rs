@@ -91,6 +91,7 @@ fn recognise(
     let object = ObjectFrame::with_center(&analysis.mesh, analysis.mass.center_of_mass);
     let target = AdaptTarget {
         frame: ShapeFrame::of(&analysis.mass),
+        moments: analysis.mass.principal_moments,
         surface: &surface,
         rho: object.rho,
     };
