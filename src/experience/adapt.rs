@@ -1,13 +1,13 @@
 //! Carrying a stored triplet over to a new object (paper IV-B, SPEC.md step 14): read it in
 //! the new object's normalised frame under each reading of its principal axes (the four
 //! axis-sign choices, and the swaps of axes whose moments tie), snap each contact to the
-//! nearest point of the new surface (taking that face's outward normal), and re-score with
-//! eps_L1 and the hand check. The best reading gives the adapted grasp.
+//! nearest point of the new surface facing the same way (taking that face's outward normal),
+//! and re-score with eps_L1 and the hand check. The best reading gives the adapted grasp.
 
 use super::{Experience, ShapeFrame};
 use crate::geometry::{Point, Real};
 use crate::grasp::{
-    Contact, Grasp, GraspOptions, HandConfig, HandKind, SurfaceRays, barrett_config,
+    Contact, Crossing, Grasp, GraspOptions, HandConfig, HandKind, SurfaceRays, barrett_config,
     score_unit_contacts,
 };
 
@@ -43,11 +43,9 @@ pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) 
     let center = target.frame.center;
     let mut best: Option<(bool, Grasp)> = None;
     for frame in target.frame.readings(target.moments) {
-        let contacts = stored.contacts.map(|local| {
-            let guess = frame.to_world(&local);
-            let (position, face) = target.surface.nearest(&guess.position);
-            Contact::new(position, target.surface.normal(face))
-        });
+        let contacts = stored
+            .contacts
+            .map(|local| snap(target.surface, &frame.to_world(&local), &mut scratch));
         if !distinct(&contacts.map(|c| c.position)) {
             continue;
         }
@@ -74,6 +72,35 @@ pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) 
         }
     }
     best.map(|(_, g)| g)
+}
+
+/// The contact `guess` on the new surface: its nearest point, with that face's outward
+/// normal. Where that face looks away from the stored normal (a thin wall's other side), the
+/// nearest crossing along the normal line whose face looks the same way, if there is one: a
+/// fingertip touches the side it was planned on.
+fn snap(surface: &SurfaceRays, guess: &Contact, scratch: &mut Vec<Crossing>) -> Contact {
+    let (position, face) = surface.nearest(&guess.position);
+    let normal = surface.normal(face);
+    if normal.dot(&guess.normal) >= 0.0 {
+        return Contact::new(position, normal);
+    }
+    scratch.clear();
+    let n = guess.normal;
+    let mut best: Option<(Real, Point, u32)> = None;
+    for dir in [n, -n] {
+        let start = scratch.len();
+        surface.crossings(&guess.position, &dir, scratch);
+        for c in &scratch[start..] {
+            let agrees = surface.normal(c.face).dot(&n) > 0.0;
+            if agrees && best.is_none_or(|(t, _, _)| c.t < t) {
+                best = Some((c.t, guess.position + dir * c.t, c.face));
+            }
+        }
+    }
+    match best {
+        Some((_, p, f)) => Contact::new(p, surface.normal(f)),
+        None => Contact::new(position, normal),
+    }
 }
 
 /// Three contacts at distinct points (two snapped to the same point make no triplet).
