@@ -4,9 +4,10 @@
 //! becomes a new entry through [`experience_of`].
 
 use super::{
-    Analysis, Cancel, Case, Plan, PlanError, PlanOptions, Recalled, analyze_shape, search,
+    Analysis, AnalyzeOptions, Cancel, Case, Plan, PlanError, PlanOptions, Recalled, analyze_shape,
+    search,
 };
-use crate::descriptor::DescriptorOptions;
+use crate::descriptor::describe;
 use crate::experience::{AdaptTarget, Experience, ExperienceIndex, ShapeFrame, accepted, adapt};
 use crate::geometry::{PointCloud, Real};
 use crate::grasp::{Grasp, GraspPlan, ObjectFrame, SearchStats, SurfaceRays};
@@ -40,7 +41,8 @@ impl Default for RecallOptions {
 
 /// Plans a grasp on `cloud` using what `memory` holds: a known object when an entry within
 /// the similarity threshold, not passed over for its outcomes, adapts to an accepted grasp;
-/// otherwise a search (and `recalled` is `None`). The descriptor is always computed.
+/// otherwise a search (and `recalled` is `None`). The descriptor is always computed (with
+/// `options.analyze.descriptor`, or the defaults).
 pub fn plan_with_experience(
     cloud: &PointCloud,
     options: &PlanOptions,
@@ -48,13 +50,21 @@ pub fn plan_with_experience(
     recall: &RecallOptions,
     cancel: &Cancel,
 ) -> Result<Plan, PlanError> {
-    let mut analyze_options = options.analyze.clone();
-    analyze_options
-        .descriptor
-        .get_or_insert_with(DescriptorOptions::default);
+    // The descriptor is computed here, not by the analysis, so that an object too thin for
+    // it (DescriptorError) is still grasped: searched, and not stored.
+    let descriptor_options = options.analyze.descriptor.unwrap_or_default();
+    let analyze_options = AnalyzeOptions {
+        descriptor: None,
+        ..options.analyze.clone()
+    };
     let mut analysis = analyze_shape(cloud, &analyze_options, cancel)?;
     cancel.check()?;
     let mut timings = analysis.timings.clone();
+    analysis.descriptor = timings
+        .time("descriptor", || {
+            describe(&analysis.mesh, &descriptor_options)
+        })
+        .ok();
     let known = timings.time("recall", || recognise(&analysis, memory, options, recall));
     analysis.timings = timings;
     match known {
