@@ -5,8 +5,8 @@ mod common;
 
 use graspd::geometry::{Point, Real, Vector};
 use graspd::grasp::{
-    CONE_EDGES, Contact, HullDistance, Quality, Wrench, certainly_not_force_closure,
-    eps_of_wrenches, origin_facet_distance, push_primitive_wrenches, score_contacts,
+    CONE_EDGES, Contact, HullDistance, OriginDepth, Quality, Wrench, certainly_not_force_closure,
+    eps_of_wrenches, origin_depth, origin_facet_distance, push_primitive_wrenches, score_contacts,
 };
 use proptest::prelude::*;
 use qhull_enhanced::Qh;
@@ -285,6 +285,40 @@ fn the_hull_agrees_with_qhull_to_1e_9_on_random_contact_sets() {
     assert!(
         closed > 200,
         "only {closed} of {compared} random sets had force closure: a weak test"
+    );
+}
+
+#[test]
+fn the_nearest_facet_search_gives_the_whole_hulls_answer() {
+    // The best-first search stops once the facets near the origin are final; what it
+    // returns must be what the whole hull says, to rounding, for 2 to 5 contacts.
+    let mut rng = ChaCha8Rng::seed_from_u64(20260101);
+    let (mut inside, mut outside) = (0, 0);
+    for trial in 0..3000 {
+        let n = 2 + trial % 4;
+        let contacts = random_contacts(&mut rng, n);
+        let mu = rng.random_range(0.0..1.6);
+        let w = wrenches(&contacts, &Point::new(0.001, 0.0, -0.002), 0.06, mu);
+        let tol = 1e-11 * w.iter().flatten().fold(0.0, |m: Real, c| m.max(c.abs()));
+        match (origin_depth(&w), origin_facet_distance(&w)) {
+            (OriginDepth::Inside { eps }, HullDistance::Full { min_offset, .. }) => {
+                assert!(
+                    (eps - min_offset).abs() < 1e-12,
+                    "trial {trial}: {eps} vs {min_offset}"
+                );
+                inside += 1;
+            }
+            (OriginDepth::NotInside, HullDistance::Full { min_offset, .. }) => {
+                assert!(min_offset <= tol, "trial {trial}: {min_offset}");
+                outside += 1;
+            }
+            (OriginDepth::Flat, HullDistance::Flat) => {}
+            (depth, hull) => panic!("trial {trial}: {depth:?} vs {hull:?}"),
+        }
+    }
+    assert!(
+        inside > 300 && outside > 300,
+        "{inside} inside, {outside} outside"
     );
 }
 

@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 use super::contact::Contact;
 use super::error::GraspError;
 use super::force_closure_precheck::certainly_not_force_closure;
-use super::wrench_hull::{HullDistance, Wrench, origin_facet_distance, tolerance};
+use super::wrench_hull::{OriginDepth, Wrench, origin_depth};
 use crate::geometry::{Point, Real, Vector};
 
 /// Edges of the discretised friction cone (SPEC.md step 12).
@@ -132,13 +132,8 @@ pub fn eps_of_wrenches(wrenches: &[Wrench]) -> Quality {
     if certainly_not_force_closure(wrenches) {
         return Quality::NONE;
     }
-    match origin_facet_distance(wrenches) {
-        HullDistance::Full { min_offset, .. } if min_offset > tolerance(wrenches) => Quality {
-            eps: min_offset,
-            force_closure: true,
-        },
-        HullDistance::Full { .. } | HullDistance::Flat => Quality::NONE,
-        HullDistance::NumericalFailure => {
+    let depth = match origin_depth(wrenches) {
+        OriginDepth::NumericalFailure => {
             // Retry once on a copy jittered far below the 1e-9 agreement asked of eps.
             let jittered: Vec<Wrench> = wrenches
                 .iter()
@@ -149,16 +144,16 @@ pub fn eps_of_wrenches(wrenches: &[Wrench]) -> Quality {
                     })
                 })
                 .collect();
-            match origin_facet_distance(&jittered) {
-                HullDistance::Full { min_offset, .. } if min_offset > tolerance(wrenches) => {
-                    Quality {
-                        eps: min_offset,
-                        force_closure: true,
-                    }
-                }
-                _ => Quality::NONE,
-            }
+            origin_depth(&jittered)
         }
+        depth => depth,
+    };
+    match depth {
+        OriginDepth::Inside { eps } => Quality {
+            eps,
+            force_closure: true,
+        },
+        OriginDepth::NotInside | OriginDepth::Flat | OriginDepth::NumericalFailure => Quality::NONE,
     }
 }
 

@@ -36,4 +36,6 @@ pub use options::{GraspOptions, HandKind};
 pub use ray_crossings::{Crossing, SurfaceRays};
 pub use search::{BLOCK, plan_grasp};
 pub use triplet_sampling::{SampleFailure, sample_triplet};
-pub use wrench_hull::{HullDistance, MAX_POINTS, Wrench, origin_facet_distance};
+pub use wrench_hull::{
+    HullDistance, MAX_POINTS, OriginDepth, Wrench, origin_depth, origin_facet_distance,
+};

@@ -8,6 +8,11 @@
 //! triplet allocates nothing after warm-up. Qhull itself measured 1.1 ms for 24 points; this
 //! takes a few tens of microseconds.
 //!
+//! Two entry points share it: [`origin_facet_distance`] builds the whole hull (the signed
+//! minimum over all facets, for tests and callers who want it), [`origin_depth`] (the grasp
+//! quality) grows the hull best-first around the origin and stops as soon as the nearest
+//! facets are final, so that most of the far side of the hull is never built.
+//!
 //! Friction cones make the input degenerate on purpose: the 8 wrenches of one contact lie in
 //! one 2-D affine plane (they are a linear image of a planar octagon), so hull facets are
 //! often not simplices and many simplicial facets share a hyperplane. That is harmless here:
@@ -40,41 +45,59 @@ pub enum HullDistance {
     NumericalFailure,
 }
 
+/// Where the origin is with respect to the hull, for the grasp quality.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum OriginDepth {
+    /// More than the tolerance inside; `eps` is the distance to the nearest facet
+    /// hyperplane.
+    Inside { eps: f64 },
+    /// On the boundary (within the tolerance) or outside.
+    NotInside,
+    /// The points span less than 6 dimensions.
+    Flat,
+    /// Rounding produced a degenerate facet; the caller may retry with jittered input.
+    NumericalFailure,
+}
+
 #[derive(Debug, Clone)]
 struct Facet {
-    vertices: [u8; DIM],
     /// Unit outward normal.
     normal: Wrench,
     /// `normal · x = offset` on the facet, `< offset` inside.
     offset: f64,
-    /// `neighbours[k]` shares the ridge opposite `vertices[k]`.
-    neighbours: [u32; DIM],
+    /// The distance of the farthest outside point (meaningful when `outside != 0`).
+    furthest_distance: f64,
     /// Points strictly above this facet and assigned to it.
     outside: u64,
-    /// The farthest of them and its distance (meaningful when `outside != 0`).
-    furthest: (u8, f64),
+    /// `neighbours[k]` shares the ridge opposite `vertices[k]`.
+    neighbours: [u32; DIM],
+    vertices: [u8; DIM],
+    /// The farthest outside point.
+    furthest: u8,
     alive: bool,
-    visited: u32,
+    /// What the current apex sees of this facet: [`Workspace::seen`] or
+    /// [`Workspace::hidden`] when already decided in this step.
+    mark: u32,
 }
 
 impl Facet {
     /// A live facet with no outside points assigned yet.
     fn new(vertices: [u8; DIM], normal: Wrench, offset: f64, neighbours: [u32; DIM]) -> Self {
         Self {
-            vertices,
             normal,
             offset,
-            neighbours,
+            furthest_distance: 0.0,
             outside: 0,
-            furthest: (0, 0.0),
+            neighbours,
+            vertices,
+            furthest: 0,
             alive: true,
-            visited: 0,
+            mark: 0,
         }
     }
 }
 
 /// Reusable buffers: one per thread, so scoring in parallel needs no locking.
-#[derive(Default)]
 struct Workspace {
     facets: Vec<Facet>,
     visible: Vec<u32>,
@@ -86,7 +109,42 @@ struct Workspace {
     /// Open-addressing table matching ridges through the apex: (stamp, key, facet, slot).
     ridge_table: Vec<(u32, u64, u32, u8)>,
     ridge_stamp: u32,
+    /// The insertion step, restarted with every hull (its facets are all new).
     epoch: u32,
+    /// The points not yet inserted nor known to be inside: the union of the outside sets.
+    remaining: u64,
+    /// The facet each point of `remaining` is given to.
+    owner: [u32; MAX_POINTS],
+}
+
+impl Default for Workspace {
+    fn default() -> Self {
+        Self {
+            facets: Vec::new(),
+            visible: Vec::new(),
+            stack: Vec::new(),
+            pending: Vec::new(),
+            horizon: Vec::new(),
+            new_facets: Vec::new(),
+            ridge_table: Vec::new(),
+            ridge_stamp: 0,
+            epoch: 0,
+            remaining: 0,
+            owner: [0; MAX_POINTS],
+        }
+    }
+}
+
+impl Workspace {
+    /// The mark of a facet visible from this step's apex.
+    fn seen(&self) -> u32 {
+        2 * self.epoch
+    }
+
+    /// The mark of a facet tested and found not visible in this step.
+    fn hidden(&self) -> u32 {
+        2 * self.epoch + 1
+    }
 }
 
 /// Smallest size of the ridge table (a power of two; it grows to stay at most half full).
@@ -185,6 +243,18 @@ pub fn origin_facet_distance(points: &[Wrench]) -> HullDistance {
     WORKSPACE.with(|ws| quickhull(points, &mut ws.borrow_mut()))
 }
 
+/// Whether the origin is strictly inside the convex hull of `points` (at most
+/// [`MAX_POINTS`]) and, if so, its distance to the nearest facet hyperplane: the same
+/// number as a positive [`origin_facet_distance`], found without building the facets far
+/// from the origin.
+///
+/// # Panics
+/// When more than [`MAX_POINTS`] points are given (callers pass at most 40).
+pub fn origin_depth(points: &[Wrench]) -> OriginDepth {
+    assert!(points.len() <= MAX_POINTS, "at most {MAX_POINTS} points");
+    WORKSPACE.with(|ws| nearest_facet(points, &mut ws.borrow_mut()))
+}
+
 /// Seven affinely independent points, chosen greedily (each farthest from the span of the
 /// previous ones), or `None` when the points span fewer than six dimensions.
 fn initial_simplex(points: &[Wrench], tol: f64) -> Option<[u8; DIM + 1]> {
@@ -240,14 +310,13 @@ fn initial_simplex(points: &[Wrench], tol: f64) -> Option<[u8; DIM + 1]> {
     Some(chosen)
 }
 
-fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
+/// Builds the initial simplex in `ws` and gives it the other points. Returns an interior
+/// point, or `None` when the points span fewer than six dimensions.
+fn start_hull(points: &[Wrench], ws: &mut Workspace, tol: f64) -> Option<Wrench> {
     if points.len() < DIM + 1 {
-        return HullDistance::Flat;
+        return None;
     }
-    let tol = tolerance(points);
-    let Some(simplex) = initial_simplex(points, tol) else {
-        return HullDistance::Flat;
-    };
+    let simplex = initial_simplex(points, tol)?;
     let mut interior = [0.0; DIM];
     for &v in &simplex {
         interior
@@ -257,6 +326,7 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
     }
 
     ws.facets.clear();
+    ws.epoch = 0;
     // Facet i omits simplex vertex i; the facet across the ridge opposite a vertex v (of
     // facet i) is the one omitting v.
     for omit in 0..=DIM {
@@ -270,13 +340,7 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
                 k += 1;
             }
         }
-        let Some((mut normal, mut offset)) = hyperplane(points, &vertices, tol) else {
-            return HullDistance::Flat;
-        };
-        if dot(&normal, &interior) > offset {
-            normal.iter_mut().for_each(|c| *c = -*c);
-            offset = -offset;
-        }
+        let (normal, offset) = outward_hyperplane(points, &vertices, &interior, tol)?;
         ws.facets
             .push(Facet::new(vertices, normal, offset, neighbours));
     }
@@ -289,15 +353,17 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
         (1u64 << points.len()) - 1
     };
     ws.pending.clear();
-    assign(
-        points,
-        &mut ws.facets,
-        &mut ws.pending,
-        all & !in_simplex,
-        &(0..=DIM as u32).collect::<Vec<_>>(),
-        tol,
-    );
+    const SIMPLEX_FACETS: [u32; DIM + 1] = [0, 1, 2, 3, 4, 5, 6];
+    ws.remaining = assign(points, ws, all & !in_simplex, &SIMPLEX_FACETS, tol);
+    Some(interior)
+}
 
+/// The whole hull, by Quickhull.
+fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
+    let tol = tolerance(points);
+    let Some(interior) = start_hull(points, ws, tol) else {
+        return HullDistance::Flat;
+    };
     // Each step inserts one point for good, so there are at most `points.len()` steps; the
     // cap turns any bookkeeping bug into a typed failure instead of a hang.
     for _ in 0..=points.len() {
@@ -307,152 +373,233 @@ fn quickhull(points: &[Wrench], ws: &mut Workspace) -> HullDistance {
         while let Some(fi) = ws.pending.pop() {
             let f = &ws.facets[fi as usize];
             if f.alive && f.outside != 0 {
-                pick = Some((fi, f.furthest.0 as usize));
+                pick = Some((fi, f.furthest as usize));
                 break;
             }
         }
         let Some((start, apex)) = pick else {
             return finish(points, ws, &interior, tol);
         };
-        let apex_point = points[apex];
-
-        // Visible facets: a connected region grown from `start` (connectivity guards against
-        // rounding splitting the region).
-        ws.epoch += 1;
-        let epoch = ws.epoch;
-        ws.visible.clear();
-        ws.stack.clear();
-        ws.stack.push(start);
-        ws.facets[start as usize].visited = epoch;
-        ws.horizon.clear();
-        while let Some(fi) = ws.stack.pop() {
-            ws.visible.push(fi);
-            let neighbours = ws.facets[fi as usize].neighbours;
-            for (k, &ni) in neighbours.iter().enumerate() {
-                let n = &ws.facets[ni as usize];
-                if n.visited == epoch {
-                    continue;
-                }
-                if dot(&n.normal, &apex_point) - n.offset > tol {
-                    ws.facets[ni as usize].visited = epoch;
-                    ws.stack.push(ni);
-                } else {
-                    ws.horizon.push((fi, k));
-                }
-            }
-        }
-        // A horizon entry may name a facet that later turned out visible through another
-        // path; those are not horizon ridges.
-        let visible_mark = epoch;
-        let mut orphaned = 0u64;
-        for &fi in &ws.visible {
-            orphaned |= ws.facets[fi as usize].outside;
-        }
-        orphaned &= !(1u64 << apex);
-
-        ws.new_facets.clear();
-        // At most half full, so that probing always ends (five ridges per new facet).
-        let needed = (10 * ws.horizon.len()).next_power_of_two().max(RIDGE_TABLE);
-        if ws.ridge_table.len() < needed {
-            ws.ridge_table = vec![(0, 0, 0, 0); needed];
-            ws.ridge_stamp = 0;
-        }
-        ws.ridge_stamp = ws.ridge_stamp.wrapping_add(1);
-        if ws.ridge_stamp == 0 {
-            ws.ridge_table.iter_mut().for_each(|e| e.0 = 0);
-            ws.ridge_stamp = 1;
-        }
-        let stamp = ws.ridge_stamp;
-        let horizon = std::mem::take(&mut ws.horizon);
-        for &(fi, k) in &horizon {
-            let f = &ws.facets[fi as usize];
-            let across = f.neighbours[k];
-            if ws.facets[across as usize].visited == visible_mark {
-                continue;
-            }
-            let mut vertices = f.vertices;
-            vertices[k] = apex as u8;
-            let derived = cone_facet_plane(
-                points,
-                &vertices,
-                &f.normal,
-                &ws.facets[across as usize].normal,
-                k,
-                tol,
-            );
-            let Some((mut normal, mut offset)) =
-                derived.or_else(|| hyperplane(points, &vertices, tol))
-            else {
-                ws.horizon = horizon;
-                return HullDistance::NumericalFailure;
-            };
-            if dot(&normal, &interior) > offset {
-                normal.iter_mut().for_each(|c| *c = -*c);
-                offset = -offset;
-            }
-            let id = ws.facets.len() as u32;
-            let mut neighbours = [u32::MAX; DIM];
-            neighbours[k] = across;
-            // The facet across the horizon now borders the new facet instead of `fi`.
-            let other = &mut ws.facets[across as usize];
-            if let Some(slot) = other.neighbours.iter().position(|&x| x == fi) {
-                other.neighbours[slot] = id;
-            }
-            ws.facets
-                .push(Facet::new(vertices, normal, offset, neighbours));
-            ws.new_facets.push(id);
-            // Ridges through the apex: the new facet minus one of its other vertices. Two new
-            // facets sharing one are neighbours; the key is the ridge's vertex set as a mask.
-            let mask = vertices.iter().fold(0u64, |m, &v| m | 1 << v);
-            for (j, &dropped) in vertices.iter().enumerate() {
-                if j == k {
-                    continue;
-                }
-                let key = mask & !(1u64 << dropped);
-                let table_mask = ws.ridge_table.len() - 1;
-                let mut h = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) as usize & table_mask;
-                loop {
-                    let entry = ws.ridge_table[h];
-                    if entry.0 != stamp {
-                        ws.ridge_table[h] = (stamp, key, id, j as u8);
-                        break;
-                    }
-                    if entry.1 == key {
-                        let (other, other_slot) = (entry.2, entry.3 as usize);
-                        ws.facets[id as usize].neighbours[j] = other;
-                        ws.facets[other as usize].neighbours[other_slot] = id;
-                        // Leave the entry: a third facet on one ridge is caught below.
-                        break;
-                    }
-                    h = (h + 1) & table_mask;
-                }
-            }
-        }
-        ws.horizon = horizon;
-        if ws
-            .new_facets
-            .iter()
-            .any(|&f| ws.facets[f as usize].neighbours.contains(&u32::MAX))
-        {
+        if !grow(points, ws, start, apex, &interior, tol) {
             return HullDistance::NumericalFailure;
         }
-        for &fi in &ws.visible {
-            ws.facets[fi as usize].alive = false;
-            ws.facets[fi as usize].outside = 0;
-        }
-        let new_facets = std::mem::take(&mut ws.new_facets);
-        assign(
-            points,
-            &mut ws.facets,
-            &mut ws.pending,
-            orphaned,
-            &new_facets,
-            tol,
-        );
-        ws.new_facets = new_facets;
     }
-
     HullDistance::NumericalFailure
+}
+
+/// Only as much of the hull as decides the distance from the origin to the nearest facet
+/// (or that the origin is not inside): best-first, always growing the hull where its
+/// nearest facets are.
+///
+/// Why that suffices. The partial hull Q is the hull of a subset, so it lies inside the
+/// full hull P. While the origin is inside Q, every ray from it leaves Q before it leaves
+/// P, through some facet F of Q, at a distance ≥ F's offset: the boundary of P is nowhere
+/// nearer than Q's nearest facet hyperplane. Once that nearest facet has no point left
+/// above it, it is a facet of P too, and its offset is the answer; facets far from the
+/// origin are never refined. A nearest facet with the origin on or above it, and no point
+/// above, is a facet of P that the origin is not strictly inside.
+fn nearest_facet(points: &[Wrench], ws: &mut Workspace) -> OriginDepth {
+    let tol = tolerance(points);
+    let Some(interior) = start_hull(points, ws, tol) else {
+        return OriginDepth::Flat;
+    };
+    // At most one step per point, plus the last look.
+    for _ in 0..=points.len() + 1 {
+        let mut nearest = f64::INFINITY;
+        for f in &ws.facets {
+            nearest = nearest.min(if f.alive { f.offset } else { f64::INFINITY });
+        }
+        // Offsets derived from neighbours carry a little rounding: every facet this close to
+        // the nearest must be final, and their offsets are recomputed from the vertices.
+        let band = nearest + RECHECK_BAND * (1.0 + nearest.abs());
+        let mut growth = None;
+        for (fi, f) in ws.facets.iter().enumerate() {
+            if !(f.offset <= band && f.alive) {
+                continue;
+            }
+            if f.outside != 0 {
+                growth = Some((fi as u32, f.furthest as usize));
+                break;
+            }
+            // Points given to other facets may still be above this one.
+            if let Some(p) = point_above(points, f, ws.remaining, tol) {
+                growth = Some((ws.owner[p], p));
+                break;
+            }
+        }
+        if let Some((start, apex)) = growth {
+            if !grow(points, ws, start, apex, &interior, tol) {
+                return OriginDepth::NumericalFailure;
+            }
+            continue;
+        }
+        let mut eps = f64::INFINITY;
+        for f in ws.facets.iter().filter(|f| f.offset <= band && f.alive) {
+            let offset = outward_hyperplane(points, &f.vertices, &interior, tol)
+                .map_or(f.offset, |(_, offset)| offset);
+            eps = eps.min(offset);
+        }
+        return if eps > tol {
+            OriginDepth::Inside { eps }
+        } else {
+            OriginDepth::NotInside
+        };
+    }
+    OriginDepth::NumericalFailure
+}
+
+/// A point of `candidates` more than `tol` above `f`, if any.
+fn point_above(points: &[Wrench], f: &Facet, candidates: u64, tol: f64) -> Option<usize> {
+    let mut bits = candidates;
+    while bits != 0 {
+        let p = bits.trailing_zeros() as usize;
+        bits &= bits - 1;
+        if dot(&f.normal, &points[p]) - f.offset > tol {
+            return Some(p);
+        }
+    }
+    None
+}
+
+/// One Quickhull step: inserts `apex` (above `start`) for good, replacing the facets it
+/// sees by a cone to it, and gives their outside points to the new facets. False when
+/// rounding broke the cone.
+fn grow(
+    points: &[Wrench],
+    ws: &mut Workspace,
+    start: u32,
+    apex: usize,
+    interior: &Wrench,
+    tol: f64,
+) -> bool {
+    ws.epoch += 1;
+    visible_region(points, ws, start, apex, tol);
+    let mut orphaned = 0u64;
+    for &fi in &ws.visible {
+        orphaned |= ws.facets[fi as usize].outside;
+    }
+    orphaned &= !(1u64 << apex);
+    if !cone_to_apex(points, ws, apex, interior, tol) {
+        return false;
+    }
+    for &fi in &ws.visible {
+        ws.facets[fi as usize].alive = false;
+        ws.facets[fi as usize].outside = 0;
+    }
+    let new_facets = std::mem::take(&mut ws.new_facets);
+    let kept = assign(points, ws, orphaned, &new_facets, tol);
+    ws.new_facets = new_facets;
+    // Orphans above no new facet are inside the hull for good.
+    ws.remaining = ws.remaining & !orphaned & !(1u64 << apex) | kept;
+    true
+}
+
+/// The facets `apex` is above, into `ws.visible`, and the ridges between them and the rest,
+/// into `ws.horizon` as (visible facet, slot of the ridge). The region is grown from
+/// `start` through neighbours, so that it is connected even when rounding is not kind.
+fn visible_region(points: &[Wrench], ws: &mut Workspace, start: u32, apex: usize, tol: f64) {
+    let apex = points[apex];
+    let (seen, hidden) = (ws.seen(), ws.hidden());
+    ws.visible.clear();
+    ws.horizon.clear();
+    ws.stack.clear();
+    ws.stack.push(start);
+    ws.facets[start as usize].mark = seen;
+    while let Some(fi) = ws.stack.pop() {
+        ws.visible.push(fi);
+        let neighbours = ws.facets[fi as usize].neighbours;
+        for (k, &ni) in neighbours.iter().enumerate() {
+            let n = &mut ws.facets[ni as usize];
+            if n.mark == seen {
+                continue;
+            }
+            // A facet bordering several visible ones is tested once: the mark keeps the
+            // answer, and each of those ridges is a horizon ridge.
+            if n.mark == hidden || dot(&n.normal, &apex) - n.offset <= tol {
+                n.mark = hidden;
+                ws.horizon.push((fi, k));
+            } else {
+                n.mark = seen;
+                ws.stack.push(ni);
+            }
+        }
+    }
+}
+
+/// Replaces the visible region by the cone of new facets from its horizon to `apex` (into
+/// `ws.new_facets`), linked to each other and to the facets across the horizon. False when
+/// rounding left a facet without a plane or a ridge without its second facet.
+fn cone_to_apex(
+    points: &[Wrench],
+    ws: &mut Workspace,
+    apex: usize,
+    interior: &Wrench,
+    tol: f64,
+) -> bool {
+    ws.new_facets.clear();
+    // At most half full, so that probing always ends (five ridges per new facet).
+    let needed = (10 * ws.horizon.len()).next_power_of_two().max(RIDGE_TABLE);
+    if ws.ridge_table.len() < needed {
+        ws.ridge_table = vec![(0, 0, 0, 0); needed];
+        ws.ridge_stamp = 0;
+    }
+    ws.ridge_stamp = ws.ridge_stamp.wrapping_add(1);
+    if ws.ridge_stamp == 0 {
+        ws.ridge_table.iter_mut().for_each(|e| e.0 = 0);
+        ws.ridge_stamp = 1;
+    }
+    let stamp = ws.ridge_stamp;
+    let table_mask = ws.ridge_table.len() - 1;
+    for &(fi, k) in &ws.horizon {
+        let f = &ws.facets[fi as usize];
+        let across = f.neighbours[k];
+        let g = &ws.facets[across as usize];
+        let mut vertices = f.vertices;
+        vertices[k] = apex as u8;
+        let Some((normal, offset)) = cone_facet_plane(points, &vertices, k, f, g, interior, tol)
+            .or_else(|| outward_hyperplane(points, &vertices, interior, tol))
+        else {
+            return false;
+        };
+        let id = ws.facets.len() as u32;
+        let mut neighbours = [u32::MAX; DIM];
+        neighbours[k] = across;
+        // The facet across the horizon now borders the new facet instead of `fi`.
+        let other = &mut ws.facets[across as usize];
+        if let Some(slot) = other.neighbours.iter().position(|&x| x == fi) {
+            other.neighbours[slot] = id;
+        }
+        ws.facets
+            .push(Facet::new(vertices, normal, offset, neighbours));
+        ws.new_facets.push(id);
+        // Ridges through the apex: the new facet minus one of its other vertices. Two new
+        // facets sharing one are neighbours; the key is the ridge's vertex set as a mask.
+        let mask = vertices.iter().fold(0u64, |m, &v| m | 1 << v);
+        for j in 0..DIM - 1 {
+            // Every slot but the apex's, without a branch on it.
+            let j = j + usize::from(j >= k);
+            let key = mask & !(1u64 << vertices[j]);
+            let mut h = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) as usize & table_mask;
+            loop {
+                let entry = ws.ridge_table[h];
+                if entry.0 != stamp {
+                    ws.ridge_table[h] = (stamp, key, id, j as u8);
+                    break;
+                }
+                if entry.1 == key {
+                    let (other, other_slot) = (entry.2, entry.3 as usize);
+                    ws.facets[id as usize].neighbours[j] = other;
+                    ws.facets[other as usize].neighbours[other_slot] = id;
+                    // Leave the entry: a third facet on one ridge is caught below.
+                    break;
+                }
+                h = (h + 1) & table_mask;
+            }
+        }
+    }
+    !ws.new_facets
+        .iter()
+        .any(|&f| ws.facets[f as usize].neighbours.contains(&u32::MAX))
 }
 
 /// The answer from a finished hull.
@@ -461,26 +608,16 @@ fn finish(points: &[Wrench], ws: &Workspace, interior: &Wrench, tol: f64) -> Hul
     // the vertices those that could be the nearest, and take the minimum of those.
     let mut approx_min = f64::INFINITY;
     let mut facets = 0;
-    for f in ws.facets.iter().filter(|f| f.alive) {
-        approx_min = approx_min.min(f.offset);
-        facets += 1;
+    for f in &ws.facets {
+        // Without a branch on `alive`: about half the facets are dead, in no pattern.
+        approx_min = approx_min.min(if f.alive { f.offset } else { f64::INFINITY });
+        facets += usize::from(f.alive);
     }
+    let band = approx_min + RECHECK_BAND * (1.0 + approx_min.abs());
     let mut min_offset = f64::INFINITY;
-    for f in ws
-        .facets
-        .iter()
-        .filter(|f| f.alive && f.offset <= approx_min + RECHECK_BAND * (1.0 + approx_min.abs()))
-    {
-        let offset = match hyperplane(points, &f.vertices, tol) {
-            Some((mut normal, mut offset)) => {
-                if dot(&normal, interior) > offset {
-                    normal.iter_mut().for_each(|c| *c = -*c);
-                    offset = -offset;
-                }
-                offset
-            }
-            None => f.offset,
-        };
+    for f in ws.facets.iter().filter(|f| f.offset <= band && f.alive) {
+        let offset = outward_hyperplane(points, &f.vertices, interior, tol)
+            .map_or(f.offset, |(_, offset)| offset);
         min_offset = min_offset.min(offset);
     }
     HullDistance::Full { min_offset, facets }
@@ -489,21 +626,39 @@ fn finish(points: &[Wrench], ws: &Workspace, interior: &Wrench, tol: f64) -> Hul
 /// Facets whose derived offset is this close to the smallest are recomputed exactly.
 const RECHECK_BAND: f64 = 1e-6;
 
-/// The hyperplane of a new facet (a horizon ridge plus the apex) from the two facets that
-/// met at the ridge: the ridge's directions are orthogonal to both of their normals `nf`
-/// and `ng`, so the new normal lies in span(nf, ng) and is orthogonal to apex − ridge:
-/// n ∝ (ng · d) nf − (nf · d) ng. A few dozen flops instead of an elimination. `None` when
-/// the two normals are (nearly) parallel (a flat ridge between coplanar facets) or the
-/// result does not fit apex and ridge to `tol / 8`; the caller then eliminates. Drift is
-/// bounded: the facets that decide eps are recomputed from their vertices at the end.
+/// [`hyperplane`] with the normal turned away from `interior`.
+fn outward_hyperplane(
+    points: &[Wrench],
+    vertices: &[u8; DIM],
+    interior: &Wrench,
+    tol: f64,
+) -> Option<(Wrench, f64)> {
+    let (mut normal, mut offset) = hyperplane(points, vertices, tol)?;
+    if dot(&normal, interior) > offset {
+        normal.iter_mut().for_each(|c| *c = -*c);
+        offset = -offset;
+    }
+    Some((normal, offset))
+}
+
+/// The outward hyperplane of a new facet (a horizon ridge plus the apex) from the visible
+/// facet `f` and the hidden facet `g` that met at the ridge: the ridge's directions are
+/// orthogonal to both normals, so the new normal lies in span(nf, ng) and is orthogonal to
+/// d = apex − ridge: n ∝ (nf · d) ng − (ng · d) nf. A few dozen flops instead of an
+/// elimination. `None` when the two normals are (nearly) parallel (a flat ridge between
+/// coplanar facets) or the result does not fit apex and ridge to `tol / 8`; the caller
+/// then eliminates. Drift is bounded: the facets that decide eps are recomputed from their
+/// vertices at the end.
 fn cone_facet_plane(
     points: &[Wrench],
     vertices: &[u8; DIM],
-    nf: &Wrench,
-    ng: &Wrench,
     apex_slot: usize,
+    f: &Facet,
+    g: &Facet,
+    interior: &Wrench,
     tol: f64,
 ) -> Option<(Wrench, f64)> {
+    let (nf, ng) = (&f.normal, &g.normal);
     let cos = dot(nf, ng);
     if 1.0 - cos.abs() < 1e-6 {
         return None;
@@ -511,32 +666,37 @@ fn cone_facet_plane(
     let apex = &points[vertices[apex_slot] as usize];
     let on_ridge = &points[vertices[(apex_slot + 1) % DIM] as usize];
     let d = sub(apex, on_ridge);
+    // b > tol: the apex is above f; a ≤ tol: it is not above g.
     let (a, b) = (dot(ng, &d), dot(nf, &d));
-    let mut n: Wrench = std::array::from_fn(|i| a * nf[i] - b * ng[i]);
-    let len = dot(&n, &n).sqrt();
-    if !(len.is_finite() && len > 0.0) {
+    // |b ng − a nf|² for unit normals; with |cos| ≤ 1 − 1e-6 it is at least 1e-6 (a² + b²),
+    // so the cancellation costs at most a relative 1e-10 in the length.
+    let len2 = a * a + b * b - 2.0 * a * b * cos;
+    if !(len2.is_finite() && len2 > 0.0) {
         return None;
     }
-    n.iter_mut().for_each(|c| *c /= len);
-    // The apex and the ridge are on the plane by construction; their two offsets differ only
-    // by rounding in n, which this checks against `tol / 8`.
-    let (at_apex, at_ridge) = (dot(&n, apex), dot(&n, on_ridge));
-    if (at_apex - at_ridge).abs() > tol / 8.0 {
+    let inv = 1.0 / len2.sqrt();
+    let mut n: Wrench = std::array::from_fn(|i| (b * ng[i] - a * nf[i]) * inv);
+    // The apex and the ridge are on the plane by construction; n · d is only rounding in n,
+    // which this checks against `tol / 8`.
+    let (at_ridge, along) = (dot(&n, on_ridge), dot(&n, &d));
+    if along.abs() > tol / 8.0 {
         return None;
     }
-    Some((n, 0.5 * (at_apex + at_ridge)))
+    let mut offset = at_ridge + 0.5 * along;
+    // For an interior q, n · (q − ridge) = b ng · (q − ridge) − a nf · (q − ridge) < 0
+    // whenever a ≤ 0: n points outward by construction. An apex within tol above g leaves
+    // the sign to the interior point.
+    if a > 0.0 && dot(&n, interior) > offset {
+        n.iter_mut().for_each(|c| *c = -*c);
+        offset = -offset;
+    }
+    Some((n, offset))
 }
 
-/// Gives each point of `mask` to the first facet of `candidates` it lies above; points
-/// above none (inside or on the hull) are dropped for good.
-fn assign(
-    points: &[Wrench],
-    facets: &mut [Facet],
-    pending: &mut Vec<u32>,
-    mask: u64,
-    candidates: &[u32],
-    tol: f64,
-) {
+/// Gives each point of `mask` to the first facet of `candidates` it lies above and returns
+/// the points given; the others (inside or on the hull) are dropped for good.
+fn assign(points: &[Wrench], ws: &mut Workspace, mask: u64, candidates: &[u32], tol: f64) -> u64 {
+    let mut kept = 0u64;
     let mut bits = mask;
     while bits != 0 {
         let p = bits.trailing_zeros() as usize;
@@ -544,7 +704,7 @@ fn assign(
         // Any facet the point is above will do (Quickhull's rule); the first keeps it cheap.
         let mut best: Option<(u32, f64)> = None;
         for &fi in candidates {
-            let f = &facets[fi as usize];
+            let f = &ws.facets[fi as usize];
             let d = dot(&f.normal, &points[p]) - f.offset;
             if d > tol {
                 best = Some((fi, d));
@@ -552,16 +712,19 @@ fn assign(
             }
         }
         if let Some((fi, d)) = best {
-            let f = &mut facets[fi as usize];
+            let f = &mut ws.facets[fi as usize];
             if f.outside == 0 {
-                pending.push(fi);
-                f.furthest = (p as u8, d);
-            } else if d > f.furthest.1 {
-                f.furthest = (p as u8, d);
+                ws.pending.push(fi);
+                (f.furthest, f.furthest_distance) = (p as u8, d);
+            } else if d > f.furthest_distance {
+                (f.furthest, f.furthest_distance) = (p as u8, d);
             }
             f.outside |= 1 << p;
+            ws.owner[p] = fi;
+            kept |= 1 << p;
         }
     }
+    kept
 }
 
 #[cfg(test)]
@@ -602,6 +765,22 @@ mod tests {
     }
 
     #[test]
+    fn the_depth_of_the_cross_polytopes_centre_is_its_inradius() {
+        let OriginDepth::Inside { eps } = origin_depth(&cross_polytope(2.0)) else {
+            panic!("not inside");
+        };
+        assert!((eps - 2.0 / 6f64.sqrt()).abs() < 1e-12);
+        let shifted: Vec<Wrench> = cross_polytope(1.0)
+            .into_iter()
+            .map(|mut p| {
+                p[0] += 3.0;
+                p
+            })
+            .collect();
+        assert_eq!(origin_depth(&shifted), OriginDepth::NotInside);
+    }
+
+    #[test]
     fn points_in_a_hyperplane_are_flat() {
         let points: Vec<Wrench> = (0..20)
             .map(|i| {
@@ -616,6 +795,7 @@ mod tests {
             })
             .collect();
         assert_eq!(origin_facet_distance(&points), HullDistance::Flat);
+        assert_eq!(origin_depth(&points), OriginDepth::Flat);
     }
 
     #[test]
