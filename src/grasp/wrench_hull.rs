@@ -412,22 +412,16 @@ fn nearest_facet(points: &[Wrench], ws: &mut Workspace) -> OriginDepth {
         // Offsets derived from neighbours carry a little rounding: every facet this close to
         // the nearest must be final, and their offsets are recomputed from the vertices.
         let band = nearest + RECHECK_BAND * (1.0 + nearest.abs());
-        let mut growth = None;
-        for (fi, f) in ws.facets.iter().enumerate() {
-            if !(f.offset <= band && f.alive) {
-                continue;
-            }
-            if f.outside != 0 {
-                growth = Some((fi as u32, f.furthest as usize));
-                break;
-            }
-            // Points given to other facets may still be above this one.
-            if let Some(p) = point_above(points, f, ws.remaining, tol) {
-                growth = Some((ws.owner[p], p));
-                break;
-            }
-        }
-        if let Some((start, apex)) = growth {
+        // Its own outside set, and points given to other facets that are above it too: the
+        // highest of them all (farthest-first, as in Quickhull, but over every point above,
+        // which settles the nearest facets in fewer steps).
+        let growth = ws
+            .facets
+            .iter()
+            .filter(|f| f.offset <= band && f.alive)
+            .find_map(|f| highest_point_above(points, f, ws.remaining, tol));
+        if let Some(apex) = growth {
+            let start = ws.owner[apex];
             if !grow(points, ws, start, apex, &interior, tol) {
                 return OriginDepth::NumericalFailure;
             }
@@ -448,17 +442,20 @@ fn nearest_facet(points: &[Wrench], ws: &mut Workspace) -> OriginDepth {
     OriginDepth::NumericalFailure
 }
 
-/// A point of `candidates` more than `tol` above `f`, if any.
-fn point_above(points: &[Wrench], f: &Facet, candidates: u64, tol: f64) -> Option<usize> {
+/// The point of `candidates` highest above `f`, if any is more than `tol` above it.
+fn highest_point_above(points: &[Wrench], f: &Facet, candidates: u64, tol: f64) -> Option<usize> {
+    let mut best = None;
+    let mut highest = tol;
     let mut bits = candidates;
     while bits != 0 {
         let p = bits.trailing_zeros() as usize;
         bits &= bits - 1;
-        if dot(&f.normal, &points[p]) - f.offset > tol {
-            return Some(p);
+        let d = dot(&f.normal, &points[p]) - f.offset;
+        if d > highest {
+            (best, highest) = (Some(p), d);
         }
     }
-    None
+    best
 }
 
 /// One Quickhull step: inserts `apex` (above `start`) for good, replacing the facets it
