@@ -270,44 +270,96 @@ fn initial_simplex(points: &[Wrench], tol: f64) -> Option<[u8; DIM + 1]> {
     let b = far(&points[a]);
     chosen[0] = a as u8;
     chosen[1] = b as u8;
-    let origin = points[a];
-    let mut basis: Vec<Wrench> = Vec::with_capacity(DIM);
-    let add = |basis: &mut Vec<Wrench>, v: Wrench| -> f64 {
-        let mut r = v;
-        for _ in 0..2 {
-            // Twice for numerical orthogonality (classical Gram–Schmidt, reorthogonalised).
-            for q in basis.iter() {
-                let d = dot(&r, q);
-                r.iter_mut().zip(q).for_each(|(x, y)| *x -= d * y);
-            }
-        }
-        let len = dot(&r, &r).sqrt();
-        if len > tol {
-            basis.push(r.map(|x| x / len));
-        }
-        len
-    };
-    if add(&mut basis, sub(&points[b], &origin)) <= tol {
-        return None;
+    // What is left of every point after removing its components along the directions
+    // chosen so far (modified Gram–Schmidt: each residual is updated once per direction
+    // instead of being projected anew against the whole basis).
+    let mut residuals = [[0.0; DIM]; MAX_POINTS];
+    for (r, p) in residuals.iter_mut().zip(points) {
+        *r = sub(p, &points[a]);
     }
+    let residuals = &mut residuals[..points.len()];
+    let mut latest = b;
     for slot in chosen.iter_mut().skip(2) {
-        let residual = |p: &Wrench| {
-            let mut r = sub(p, &origin);
-            for q in &basis {
-                let d = dot(&r, q);
-                r.iter_mut().zip(q).for_each(|(x, y)| *x -= d * y);
-            }
-            dot(&r, &r)
-        };
-        let (best, _) = (0..points.len())
-            .map(|i| (i, residual(&points[i])))
-            .fold((0, -1.0), |b, c| if c.1 > b.1 { c } else { b });
-        if add(&mut basis, sub(&points[best], &origin)) <= tol {
+        // The direction the latest point adds, removed from every residual.
+        let len = dot(&residuals[latest], &residuals[latest]).sqrt();
+        if len <= tol {
             return None;
         }
-        *slot = best as u8;
+        let q = residuals[latest].map(|x| x / len);
+        for r in residuals.iter_mut() {
+            let d = dot(r, &q);
+            r.iter_mut().zip(&q).for_each(|(x, y)| *x -= d * y);
+        }
+        latest = (0..residuals.len())
+            .map(|i| (i, dot(&residuals[i], &residuals[i])))
+            .fold((0, -1.0), |b, c| if c.1 > b.1 { c } else { b })
+            .0;
+        *slot = latest as u8;
     }
-    Some(chosen)
+    // The seventh point must stand out of the span of the first six too.
+    (dot(&residuals[latest], &residuals[latest]).sqrt() > tol).then_some(chosen)
+}
+
+/// The unit outward normals of the seven facets of a simplex, the one omitting vertex i
+/// first, from one inverse instead of seven eliminations: with the edge matrix E (rows
+/// v_i − v_0), the barycentric coordinate λ_i (i ≥ 1) has gradient E⁻¹ e_i, a column of the
+/// inverse, and λ_0 = 1 − Σ λ_i; each facet is where its λ vanishes, and λ grows inwards.
+/// `None` when a pivot is not above `tol` (a flat simplex).
+fn simplex_facet_normals(
+    points: &[Wrench],
+    simplex: &[u8; DIM + 1],
+    tol: f64,
+) -> Option<[Wrench; DIM + 1]> {
+    let base = &points[simplex[0] as usize];
+    let mut e = [[0.0; DIM]; DIM];
+    for (row, &v) in e.iter_mut().zip(&simplex[1..]) {
+        *row = sub(&points[v as usize], base);
+    }
+    // Gauss–Jordan with partial pivoting on [E | I].
+    let mut inv = [[0.0; DIM]; DIM];
+    for (i, row) in inv.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    for col in 0..DIM {
+        let pivot_row = (col..DIM)
+            .max_by(|&a, &b| e[a][col].abs().total_cmp(&e[b][col].abs()))
+            .unwrap_or(col);
+        if e[pivot_row][col].abs() <= tol {
+            return None;
+        }
+        e.swap(col, pivot_row);
+        inv.swap(col, pivot_row);
+        let scale = 1.0 / e[col][col];
+        e[col].iter_mut().for_each(|x| *x *= scale);
+        inv[col].iter_mut().for_each(|x| *x *= scale);
+        let (e_pivot, inv_pivot) = (e[col], inv[col]);
+        for r in (0..DIM).filter(|&r| r != col) {
+            let factor = e[r][col];
+            if factor != 0.0 {
+                e[r].iter_mut()
+                    .zip(&e_pivot)
+                    .for_each(|(x, p)| *x -= factor * p);
+                inv[r]
+                    .iter_mut()
+                    .zip(&inv_pivot)
+                    .for_each(|(x, p)| *x -= factor * p);
+            }
+        }
+    }
+    // Outward: against the gradient of λ_i, and along the sum of them for λ_0.
+    let mut normals = [[0.0; DIM]; DIM + 1];
+    normals[0] = std::array::from_fn(|j| inv[j].iter().sum());
+    for (i, n) in normals.iter_mut().enumerate().skip(1) {
+        *n = std::array::from_fn(|j| -inv[j][i - 1]);
+    }
+    for n in normals.iter_mut() {
+        let len = dot(n, n).sqrt();
+        if !(len.is_finite() && len > 0.0) {
+            return None;
+        }
+        n.iter_mut().for_each(|c| *c /= len);
+    }
+    Some(normals)
 }
 
 /// Builds the initial simplex in `ws` and gives it the other points. Returns an interior
@@ -327,9 +379,10 @@ fn start_hull(points: &[Wrench], ws: &mut Workspace, tol: f64) -> Option<Wrench>
 
     ws.facets.clear();
     ws.epoch = 0;
+    let normals = simplex_facet_normals(points, &simplex, tol)?;
     // Facet i omits simplex vertex i; the facet across the ridge opposite a vertex v (of
     // facet i) is the one omitting v.
-    for omit in 0..=DIM {
+    for (omit, mut normal) in normals.into_iter().enumerate() {
         let mut vertices = [0u8; DIM];
         let mut neighbours = [0u32; DIM];
         let mut k = 0;
@@ -340,7 +393,18 @@ fn start_hull(points: &[Wrench], ws: &mut Workspace, tol: f64) -> Option<Wrench>
                 k += 1;
             }
         }
-        let (normal, offset) = outward_hyperplane(points, &vertices, &interior, tol)?;
+        // The mean over the vertices, as in `hyperplane`.
+        let mut offset = vertices
+            .iter()
+            .map(|&v| dot(&normal, &points[v as usize]))
+            .sum::<f64>()
+            / DIM as f64;
+        // Outward by construction; the check costs one product per facet and keeps a sign
+        // slip in the inverse from turning the hull inside out.
+        if dot(&normal, &interior) > offset {
+            normal.iter_mut().for_each(|c| *c = -*c);
+            offset = -offset;
+        }
         ws.facets
             .push(Facet::new(vertices, normal, offset, neighbours));
     }
