@@ -14,8 +14,10 @@ fn dot(a: &Wrench, b: &Wrench) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// Frank–Wolfe iterations before giving up and leaving the answer to the full hull.
-const ITERATIONS: usize = 24;
+/// Frank–Wolfe iterations before giving up and leaving the answer to the hull. Few: most
+/// certificates come early, and since the hull search stops early on open sets too
+/// (`origin_depth`), more iterations cost more on force-closure sets than they save.
+const ITERATIONS: usize = 8;
 
 /// True when the origin is certainly not strictly inside the hull of `wrenches`.
 pub fn certainly_not_force_closure(wrenches: &[Wrench]) -> bool {
