@@ -6,12 +6,13 @@
 //! grasp scorer needs: at most [`MAX_POINTS`] points (5 contacts × 8 cone edges = 40), `f64`,
 //! simplicial facets, outside sets as bit masks, a reusable workspace so that scoring a
 //! triplet allocates nothing after warm-up. Qhull itself measured 1.1 ms for 24 points; this
-//! takes a few tens of microseconds.
+//! builds the whole hull in a few tens of microseconds.
 //!
 //! Two entry points share it: [`origin_facet_distance`] builds the whole hull (the signed
 //! minimum over all facets, for tests and callers who want it), [`origin_depth`] (the grasp
 //! quality) grows the hull best-first around the origin and stops as soon as the nearest
-//! facets are final, so that most of the far side of the hull is never built.
+//! facets are final, so that most of the far side of the hull is never built: for a
+//! triplet about 100 to 200 facets instead of 900, 15 to 25 µs.
 //!
 //! Friction cones make the input degenerate on purpose: the 8 wrenches of one contact lie in
 //! one 2-D affine plane (they are a linear image of a planar octagon), so hull facets are
@@ -300,11 +301,11 @@ fn initial_simplex(points: &[Wrench], tol: f64) -> Option<[u8; DIM + 1]> {
     (dot(&residuals[latest], &residuals[latest]).sqrt() > tol).then_some(chosen)
 }
 
-/// The unit outward normals of the seven facets of a simplex, the one omitting vertex i
-/// first, from one inverse instead of seven eliminations: with the edge matrix E (rows
-/// v_i − v_0), the barycentric coordinate λ_i (i ≥ 1) has gradient E⁻¹ e_i, a column of the
-/// inverse, and λ_0 = 1 − Σ λ_i; each facet is where its λ vanishes, and λ grows inwards.
-/// `None` when a pivot is not above `tol` (a flat simplex).
+/// The unit outward normals of the seven facets of a simplex, `[i]` for the facet that
+/// omits vertex i, from one inverse instead of seven eliminations: with the edge matrix E
+/// (rows v_i − v_0), the barycentric coordinate λ_i (i ≥ 1) has gradient E⁻¹ e_i, a column
+/// of the inverse, and λ_0 = 1 − Σ λ_i; each facet is where its λ vanishes, and λ grows
+/// inwards. `None` when a pivot is not above `tol` (a flat simplex).
 fn simplex_facet_normals(
     points: &[Wrench],
     simplex: &[u8; DIM + 1],
@@ -823,6 +824,10 @@ mod tests {
             panic!("not full-dimensional");
         };
         assert!((min_offset - 0.5).abs() < 1e-12);
+        let OriginDepth::Inside { eps } = origin_depth(&points) else {
+            panic!("not inside");
+        };
+        assert!((eps - 0.5).abs() < 1e-12);
     }
 
     #[test]
