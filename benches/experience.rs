@@ -5,9 +5,9 @@
 //!
 //! The 100,000 descriptors are drawn around the 30 dev objects' real descriptors: each a
 //! random mix of two of them, (1 − t)·a + t·b with t uniform in [0, 1], plus Gaussian noise of
-//! 0.005 per value (a rescan's own distance is about 0.004). A table of many objects is a
-//! continuum of shapes between those it has seen, not uniform noise in 49 dimensions, where no
-//! kd-tree beats a scan.
+//! 0.005 / √49 per value, a noise of norm about 0.005 (a dev rescan lies a median 0.004 from its
+//! own object). A table of many objects is a continuum of shapes between those it has seen,
+//! not uniform noise in 49 dimensions, where no kd-tree beats a scan.
 //!
 //! The known answers: a 10,000-point cloud sampled from the dev duck's true mesh is planned
 //! and stored once; then fresh 10,000-point samples of the same mesh, rotated and moved, are
@@ -46,7 +46,7 @@ fn lookup(c: &mut Criterion) {
         .filter_map(|p| experience_of(p, 1.0))
         .collect();
     let mut rng = ChaCha8Rng::seed_from_u64(7);
-    let noise = Normal::new(0.0, 0.005).unwrap();
+    let noise = Normal::new(0.0, 0.005 / 7.0).unwrap();
     let table = (0..100_000).map(|i| {
         let a = &entries[rng.random_range(0..entries.len())];
         let b = &entries[rng.random_range(0..entries.len())];

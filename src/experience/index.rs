@@ -13,13 +13,16 @@
 //! descriptor: the first 17 invariants (orders 0 to 6, and F₇₁) but F₁₁ (which the
 //! centring makes 0), the low orders where the shape's energy is (8 coordinates prune too
 //! little, measured: 1.8 ms against 0.85 ms for 16 at 100,000 entries). Distance in the key is a lower bound of the full distance, so the
-//! entries within the threshold in the key include every entry within it in full; each is
-//! then measured in full. The lookup is exact.
+//! entries within a radius in the key include every entry within it in full. A lookup first
+//! takes the k nearest in the key: their full distances bound the k-th nearest full distance,
+//! so the radius shrinks to that bound (or the threshold); then every entry within the radius
+//! in the key is measured in full. The lookup is exact.
 //!
 //! kiddo cannot split a bucket whose points all share one coordinate (33 equal keys): such an
 //! entry is kept in a short overflow list that every lookup scans.
 
 use std::collections::HashMap;
+use std::num::NonZero;
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::{Arc, RwLock};
 
@@ -88,10 +91,31 @@ fn squared_distance(a: &[Real], b: &[Real]) -> Real {
 
 impl Inner {
     fn nearest(&self, descriptor: &[Real], k: usize, max_distance: Real) -> Vec<Candidate> {
-        let Some(query) = key(descriptor) else {
+        let (Some(query), Some(k_nonzero)) = (key(descriptor), NonZero::new(k)) else {
             return Vec::new();
         };
-        let radius = max_distance * max_distance;
+        let full = |item: u64| {
+            let entry = self.entries.get(&(item as i64))?;
+            Some((
+                squared_distance(&entry.experience.descriptor, descriptor),
+                entry,
+            ))
+        };
+        // Probe: the k nearest in the key bound the k-th nearest full distance from above.
+        let mut radius = max_distance * max_distance;
+        let probe = self
+            .tree
+            .query(&query)
+            .nearest_n::<SquaredEuclidean<Real>>(k_nonzero)
+            .execute();
+        if probe.len() == k {
+            let bound = probe
+                .iter()
+                .filter_map(|n| full(n.item).map(|(d, _)| d))
+                .fold(0.0, Real::max);
+            radius = radius.min(bound);
+        }
+        // Every entry within that bound in full lies within it in the key.
         let in_key = self
             .tree
             .query(&query)
@@ -107,11 +131,8 @@ impl Inner {
                     .map(|(item, _)| *item),
             );
         let mut found: Vec<(Real, &Arc<Indexed>)> = in_key
-            .filter_map(|item| {
-                let entry = self.entries.get(&(item as i64))?;
-                let d = squared_distance(&entry.experience.descriptor, descriptor);
-                (d <= radius).then_some((d, entry))
-            })
+            .filter_map(full)
+            .filter(|(d, _)| *d <= radius)
             .collect();
         found.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.id.cmp(&b.1.id)));
         found.truncate(k);
