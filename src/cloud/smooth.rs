@@ -43,15 +43,18 @@ impl Default for SmoothOptions {
     }
 }
 
-/// The plane fitted to the `k` nearest neighbours of each point: (centroid, unit normal,
-/// thickness / spread).
-fn local_planes(
+/// Points whose neighbourhoods the noise probe measures, at most.
+const PROBE_POINTS: usize = 2_000;
+
+/// The plane fitted to the `k` nearest neighbours in `points` (indexed by `tree`) of each of
+/// `at`: (centroid, unit normal, thickness / spread).
+fn local_planes_of(
+    at: &[Point],
     points: &[Point],
     tree: &ImmutableKdTree<f64, 3>,
     k: NonZero<usize>,
 ) -> Vec<(Point, Vector, Real)> {
-    points
-        .par_iter()
+    at.par_iter()
         .map(|p| {
             let neighbours = tree
                 .query(&[p.x, p.y, p.z])
@@ -97,7 +100,12 @@ pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> (PointCloud, bool)
     }
     let points = cloud.points();
     let tree = kd_tree(points);
-    let mut ratios: Vec<Real> = local_planes(points, &tree, probe)
+    // The median is estimated on every k-th point, at most PROBE_POINTS of them (its
+    // standard error on 2,000 points is far below the margin around the threshold), with the
+    // neighbourhoods taken in the whole cloud.
+    let stride = points.len().div_ceil(PROBE_POINTS);
+    let probed: Vec<Point> = points.iter().step_by(stride).copied().collect();
+    let mut ratios: Vec<Real> = local_planes_of(&probed, points, &tree, probe)
         .iter()
         .map(|&(_, _, r)| r)
         .collect();
@@ -106,7 +114,7 @@ pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> (PointCloud, bool)
     if median <= options.noise_threshold {
         return (cloud.clone(), false);
     }
-    let planes = local_planes(points, &tree, plane);
+    let planes = local_planes_of(points, points, &tree, plane);
     let projected = points
         .iter()
         .zip(&planes)
