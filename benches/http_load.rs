@@ -5,7 +5,9 @@
 //! `cargo bench --bench http_load` (release build). Routes: `/v1/analyze`, and
 //! `/v1/grasp?learn=false`, so that every grasp is a fresh search (analysis, segmentation
 //! where the object is complex, triplet search, hand) and nothing is stored between
-//! requests. Bounded: `GRASPD_LOAD_REQUESTS` requests per route (default 240) from
+//! requests; then `/v1/grasp` as robots call it (learning): the first post of each cloud is
+//! searched and stored, every later one is a known object answered from the experience
+//! table. Bounded: `GRASPD_LOAD_REQUESTS` requests per route (default 240) from
 //! `GRASPD_LOAD_CLIENTS` clients (default 4), against `GRASPD_LOAD_WORKERS` workers (default
 //! 2) with a queue that holds every client, so that no request is refused and the figures
 //! are the server's throughput; any answer but 200 fails the run. Client and server share
@@ -130,9 +132,12 @@ fn main() {
             "graspd load: {requests} requests per route, {clients} clients, {workers} workers, {} dev full clouds (2,000 points, ASCII PLY) in turn",
             clouds.len()
         );
-        println!("{:<22} {:>9} {:>10} {:>10} {:>10}  statuses", "route", "req/s", "p50 ms", "p99 ms", "max ms");
+        println!(
+            "{:<22} {:>9} {:>10} {:>10} {:>10}  statuses",
+            "route", "req/s", "p50 ms", "p99 ms", "max ms"
+        );
         let mut refused = Vec::new();
-        for path in ["/v1/analyze", "/v1/grasp?learn=false"] {
+        for path in ["/v1/analyze", "/v1/grasp?learn=false", "/v1/grasp"] {
             let outcome = load(address, path, clouds.clone(), requests, clients).await;
             let ms = |d: Duration| d.as_secs_f64() * 1e3;
             println!(
