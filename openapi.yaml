@@ -344,7 +344,7 @@ components:
       schema:
         type: integer
         minimum: 1
-        maximum: 10000
+        maximum: 100000
         default: 400
     threshold:
       name: threshold

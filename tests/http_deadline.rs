@@ -36,7 +36,7 @@ async fn planning_past_the_deadline_gets_503_in_time_and_frees_the_pool() {
     );
     unhurried.stop().await;
 
-    let deadline = Duration::from_millis(40);
+    let deadline = Duration::from_millis(25);
     assert!(
         full > deadline * 3,
         "the work must outlast the deadline: {full:?}"
@@ -51,13 +51,13 @@ async fn planning_past_the_deadline_gets_503_in_time_and_frees_the_pool() {
     server.stop().await;
 }
 
-/// Issue 6: a deadline that passes while the triplet search runs (10,000 samples with no
+/// Issue 6: a deadline that passes while the triplet search runs (100,000 samples with no
 /// early stop, on a 2,000-point dev cloud) cancels the search: 503 in time, worker free.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_deadline_that_passes_in_the_triplet_search_gets_503_in_time_and_frees_the_pool() {
     let _alone = alone().await;
     let duck = data_file("objects/duck/full.ply");
-    let long_search = "/v1/grasp?samples=10000&threshold=inf&learn=false";
+    let long_search = "/v1/grasp?samples=100000&threshold=inf&learn=false";
     // How long the request takes to reach the search (the whole analysis, and one sample),
     // and how long 400 samples of the search take, for choosing a deadline in the search.
     let unhurried = TestServer::start(|_| {}).await;
@@ -85,16 +85,16 @@ async fn a_deadline_that_passes_in_the_triplet_search_gets_503_in_time_and_frees
     let per_400 = Duration::from_secs_f64(body["timings_ms"]["grasp"].as_f64().unwrap() / 1e3);
     unhurried.stop().await;
 
-    // Twice the slowest way to the search, so that the analysis is over when the deadline
-    // passes even on a loaded machine; the 10,000 samples (25 × 400) must then run on past
-    // the deadline by as much again.
-    let deadline = to_search * 2 + Duration::from_millis(100);
-    let search = per_400 * 25;
+    // Past the slowest way to the search by a third of the search (at least 30 % more), so
+    // that the analysis is over when the deadline passes even on a loaded machine, and the
+    // 100,000 samples (250 × 400) run on past the deadline by 100 ms at least.
+    let search = per_400 * 250;
+    let deadline = (to_search + search / 3).max(to_search.mul_f64(1.3));
     eprintln!(
-        "duck: search reached after {to_search:?}, 10,000 samples ≈ {search:?}; deadline {deadline:?}"
+        "duck: search reached after {to_search:?}, 100,000 samples ≈ {search:?}; deadline {deadline:?}"
     );
     assert!(
-        to_search + search > deadline * 2,
+        to_search + search > deadline + Duration::from_millis(100),
         "the search must outlast the deadline: {search:?} of search, deadline {deadline:?}"
     );
     let server = TestServer::start(|c| {

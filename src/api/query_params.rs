@@ -118,8 +118,9 @@ impl PlanningQuery for AnalyzeQuery {
     }
 }
 
-/// Most samples one request may ask for: 25× the paper's N, a few seconds of search.
-pub const MAX_SAMPLES: usize = 10_000;
+/// Most samples one request may ask for: 250× the paper's N, a few seconds of search at
+/// about 25 µs a scored triplet (the deadline bounds it either way).
+pub const MAX_SAMPLES: usize = 100_000;
 
 /// The validated query of `POST /v1/grasp`.
 #[derive(Debug, Clone)]
