@@ -27,6 +27,8 @@ use crate::service::Admission;
 
 /// How long a refused request's body is read and discarded at most.
 const DISCARD_PATIENCE: Duration = Duration::from_secs(10);
+/// The same for a body declared a little over the limit (it is refused by its headers).
+const OVERSIZE_PATIENCE: Duration = Duration::from_secs(1);
 
 /// Query parameters of a planning route, validated from the request line.
 pub trait PlanningQuery: Sized + Send {
@@ -50,6 +52,7 @@ impl<Q: PlanningQuery> FromRequest<AppState> for PlanningRequest<Q> {
         let (parts, body) = request.into_parts();
         let declared = declared_length(&parts);
         if declared.is_some_and(|length| length > limit as u64) {
+            refuse_oversized(body, declared, limit);
             return Err(ApiError::BodyTooLarge { limit });
         }
         let checked = Q::from_parts(&parts).and_then(|query| {
@@ -59,7 +62,7 @@ impl<Q: PlanningQuery> FromRequest<AppState> for PlanningRequest<Q> {
         let (query, format, admission) = match checked {
             Ok(checked) => checked,
             Err(error) => {
-                tokio::spawn(discard(body, limit));
+                tokio::spawn(discard(body, limit, DISCARD_PATIENCE));
                 return Err(error);
             }
         };
@@ -97,7 +100,7 @@ pub async fn read_data_body(
             .to_ascii_lowercase()
     });
     if !essence.is_some_and(|e| accepted.contains(&e.as_str())) {
-        tokio::spawn(discard(body, limit));
+        tokio::spawn(discard(body, limit, DISCARD_PATIENCE));
         return Err(ApiError::UnsupportedMediaTypeFor {
             content_type,
             expected: accepted.join(", "),
@@ -105,7 +108,7 @@ pub async fn read_data_body(
     }
     let declared = declared_length(&parts);
     if declared.is_some_and(|length| length > limit as u64) {
-        tokio::spawn(discard(body, limit));
+        refuse_oversized(body, declared, limit);
         return Err(ApiError::BodyTooLarge { limit });
     }
     let patience = state.service.pool().config().deadline;
@@ -159,8 +162,17 @@ async fn read_limited(
         .map_err(|_| ApiError::BodyTimeout { patience })?
 }
 
-/// Reads and drops `body`, at most `limit` bytes and [`DISCARD_PATIENCE`].
-async fn discard(mut body: Body, limit: usize) {
+/// The body of a request refused for its declared length: one a little over the limit is
+/// drained (for a second) so that its client, still sending, gets the answer rather than a
+/// reset; a far larger one is not read at all.
+fn refuse_oversized(body: Body, declared: Option<u64>, limit: usize) {
+    if declared.is_some_and(|length| length <= 2 * limit as u64) {
+        tokio::spawn(discard(body, 2 * limit, OVERSIZE_PATIENCE));
+    }
+}
+
+/// Reads and drops `body`, at most `limit` bytes and `patience`.
+async fn discard(mut body: Body, limit: usize, patience: Duration) {
     let drain = async {
         let mut seen = 0usize;
         while let Some(Ok(frame)) = body.frame().await {
@@ -170,5 +182,5 @@ async fn discard(mut body: Body, limit: usize) {
             }
         }
     };
-    let _ = tokio::time::timeout(DISCARD_PATIENCE, drain).await;
+    let _ = tokio::time::timeout(patience, drain).await;
 }
