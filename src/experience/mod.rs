@@ -26,7 +26,7 @@ mod writer;
 
 pub use adapt::{AdaptTarget, RETAINED_QUALITY, acceptance, accepted, adapt};
 pub use entry::{DESCRIPTOR_LEN, EntryError, Experience, StoredExperience};
-pub use index::{Candidate, Change, ExperienceIndex, Indexed};
+pub use index::{Candidate, ExperienceIndex, Indexed};
 pub use reliability::{PRIOR_FAILURES, PRIOR_SUCCESSES, Reliability};
 pub use shape_frame::{AXIS_SIGNS, MOMENT_TIE, ShapeFrame};
 pub use store::{ExperienceStore, ImportReport, Inserted, Page, StoreError};
