@@ -6,7 +6,7 @@ FROM rust:1.95-slim-bookworm AS build
 WORKDIR /src
 # SQLite and the other C parts are compiled from source by their crates: a C compiler is all
 # they need, and the rust slim images ship gcc and libc6-dev.
-COPY Cargo.toml Cargo.lock ./
+COPY Cargo.toml Cargo.lock build.rs ./
 COPY src ./src
 COPY migrations ./migrations
 COPY openapi.yaml ./
