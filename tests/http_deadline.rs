@@ -85,11 +85,14 @@ async fn a_deadline_that_passes_in_the_triplet_search_gets_503_in_time_and_frees
     let per_400 = Duration::from_secs_f64(body["timings_ms"]["grasp"].as_f64().unwrap() / 1e3);
     unhurried.stop().await;
 
-    // Past the slowest way to the search by a third of the search (at least 30 % more), so
-    // that the analysis is over when the deadline passes even on a loaded machine, and the
-    // 100,000 samples (250 × 400) run on past the deadline by 100 ms at least.
+    // Half as long again as the slowest way to the search (100 ms more at least), so that the
+    // analysis is over when the deadline passes even on a loaded machine; the 100,000 samples
+    // (250 × 400) must run on past the deadline by 100 ms at least. The deadline does not
+    // depend on the estimate of the search, which overstates a long search's time.
     let search = per_400 * 250;
-    let deadline = (to_search + search / 3).max(to_search.mul_f64(1.3));
+    let deadline = to_search
+        .mul_f64(1.5)
+        .max(to_search + Duration::from_millis(100));
     eprintln!(
         "duck: search reached after {to_search:?}, 100,000 samples ≈ {search:?}; deadline {deadline:?}"
     );
