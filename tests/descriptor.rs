@@ -101,6 +101,22 @@ struct Recognition {
     mean_other: Real,
 }
 
+impl Recognition {
+    /// Every rescan nearest to its own object, at most half as far from it as from the
+    /// nearest other one on average.
+    fn assert_every_rescan_recognised(&self, what: &str) {
+        assert_eq!(
+            self.hits, self.total,
+            "{what}: every rescan is nearest to its own object"
+        );
+        assert!(
+            self.mean_ratio <= 0.5,
+            "{what}: own/other distance ratio {}",
+            self.mean_ratio
+        );
+    }
+}
+
 /// Recognises each `(source object id, descriptor)` among `library` by nearest descriptor.
 fn recognise(library: &[(String, Descriptor)], queries: &[(String, Descriptor)]) -> Recognition {
     let (mut hits, mut ratios, mut own_sum, mut other_sum) = (0, Vec::new(), 0.0, 0.0);
@@ -171,15 +187,7 @@ fn rescan_transforms_of_the_true_meshes_match_their_reference_and_are_recognised
             r.mean_own,
             r.mean_other
         );
-        assert_eq!(
-            r.hits, r.total,
-            "{normalisation:?}: every rescan is nearest to its own object"
-        );
-        assert!(
-            r.mean_ratio <= 0.5,
-            "{normalisation:?}: own/other distance ratio {}",
-            r.mean_ratio
-        );
+        r.assert_every_rescan_recognised(&format!("{normalisation:?}"));
         if normalisation == Normalisation::Reference {
             assert!(
                 max <= 0.02,
@@ -542,13 +550,5 @@ fn rescanned_clouds_are_recognised_as_their_own_object() {
         r.mean_own,
         r.mean_other
     );
-    assert_eq!(
-        r.hits, r.total,
-        "every rescan cloud is nearest to its own object"
-    );
-    assert!(
-        r.mean_ratio <= 0.5,
-        "own/other distance ratio {}",
-        r.mean_ratio
-    );
+    r.assert_every_rescan_recognised("rescan clouds");
 }

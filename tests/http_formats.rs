@@ -5,7 +5,7 @@
 
 mod http_support;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use graspd::io::{CloudFormat, PcdEncoding, Precision, read_cloud, write_cloud_pcd};
@@ -34,18 +34,27 @@ fn cli_answer(command: &str, file: &Path, seed: u64) -> Value {
     answer
 }
 
-/// A dev object's `full` cloud as the three bodies a robot may send, with the extension the
-/// command line reads each by and its `Content-Type`.
-fn full_cloud_in_every_format(id: &str) -> [(&'static str, &'static str, Vec<u8>); 3] {
-    let ply = data_file(&format!("objects/{id}/full.ply"));
-    let cloud = read_cloud(&ply, CloudFormat::Ply).expect("dev cloud reads");
-    // Double precision, so that the PCD holds exactly the PLY's points.
-    let pcd = write_cloud_pcd(&cloud, PcdEncoding::Binary, Precision::Double);
-    [
-        ("ply", "application/x-ply", ply),
-        ("pcd", "application/x-pcd", pcd),
-        ("json", "application/json", json_cloud(id, "full")),
-    ]
+/// Every dev object's `full` cloud as the three bodies a robot may send, each also written to
+/// a file in `dir` with the extension the command line reads it by: (what, file,
+/// `Content-Type`, body).
+fn every_full_cloud(dir: &Path) -> Vec<(String, PathBuf, &'static str, Vec<u8>)> {
+    let mut cases = Vec::new();
+    for id in object_ids() {
+        let ply = data_file(&format!("objects/{id}/full.ply"));
+        let cloud = read_cloud(&ply, CloudFormat::Ply).expect("dev cloud reads");
+        // Double precision, so that the PCD holds exactly the PLY's points.
+        let pcd = write_cloud_pcd(&cloud, PcdEncoding::Binary, Precision::Double);
+        for (extension, content_type, body) in [
+            ("ply", "application/x-ply", ply),
+            ("pcd", "application/x-pcd", pcd),
+            ("json", "application/json", json_cloud(&id, "full")),
+        ] {
+            let file = dir.join(format!("{id}.{extension}"));
+            std::fs::write(&file, &body).expect("temporary file");
+            cases.push((format!("{id} as {extension}"), file, content_type, body));
+        }
+    }
+    cases
 }
 
 /// Removes an answer's `timings_ms` and checks that it has a positive total.
@@ -67,23 +76,18 @@ async fn every_full_cloud_in_every_format_gets_the_command_lines_analysis() {
     let server = TestServer::start(|_| {}).await;
     let seed = 7;
     let mut checked = 0;
-    for id in object_ids() {
-        for (extension, content_type, body) in full_cloud_in_every_format(&id) {
-            let what = format!("{id} as {extension}");
-            let file = server.dir.path().join(format!("{id}.{extension}"));
-            std::fs::write(&file, &body).expect("temporary file");
-            let expected = cli_answer("analyze", &file, seed);
-            let path = format!("/v1/analyze?seed={seed}");
-            let response = server.post(&path, content_type, body).await;
-            assert_eq!(response.status(), 200, "{what}");
-            let answer = assert_documented("POST", "/v1/analyze", response).await;
-            assert_eq!(
-                without_timings(answer, &what),
-                expected,
-                "{what}: HTTP and command line differ"
-            );
-            checked += 1;
-        }
+    for (what, file, content_type, body) in every_full_cloud(server.dir.path()) {
+        let expected = cli_answer("analyze", &file, seed);
+        let path = format!("/v1/analyze?seed={seed}");
+        let response = server.post(&path, content_type, body).await;
+        assert_eq!(response.status(), 200, "{what}");
+        let answer = assert_documented("POST", "/v1/analyze", response).await;
+        assert_eq!(
+            without_timings(answer, &what),
+            expected,
+            "{what}: HTTP and command line differ"
+        );
+        checked += 1;
     }
     assert_eq!(checked, 90);
     server.stop().await;
@@ -98,27 +102,22 @@ async fn every_full_cloud_in_every_format_gets_the_command_lines_grasp() {
     let server = TestServer::start(|_| {}).await;
     let seed = 11;
     let mut checked = 0;
-    for id in object_ids() {
-        for (extension, content_type, body) in full_cloud_in_every_format(&id) {
-            let what = format!("{id} as {extension}");
-            let file = server.dir.path().join(format!("{id}.{extension}"));
-            std::fs::write(&file, &body).expect("temporary file");
-            let expected = cli_answer("grasp", &file, seed);
-            let path = format!("/v1/grasp?seed={seed}&learn=false");
-            let response = server.post(&path, content_type, body).await;
-            assert_eq!(response.status(), 200, "{what}");
-            let answer = assert_documented("POST", "/v1/grasp", response).await;
-            let answer = without_timings(answer, &what);
-            assert_eq!(answer["source"], "search", "{what}");
-            assert_eq!(answer["experience_id"], Value::Null, "{what}: stored");
-            for field in ["grasp", "case", "object"] {
-                assert_eq!(
-                    answer[field], expected[field],
-                    "{what}: HTTP and command line differ in {field}"
-                );
-            }
-            checked += 1;
+    for (what, file, content_type, body) in every_full_cloud(server.dir.path()) {
+        let expected = cli_answer("grasp", &file, seed);
+        let path = format!("/v1/grasp?seed={seed}&learn=false");
+        let response = server.post(&path, content_type, body).await;
+        assert_eq!(response.status(), 200, "{what}");
+        let answer = assert_documented("POST", "/v1/grasp", response).await;
+        let answer = without_timings(answer, &what);
+        assert_eq!(answer["source"], "search", "{what}");
+        assert_eq!(answer["experience_id"], Value::Null, "{what}: stored");
+        for field in ["grasp", "case", "object"] {
+            assert_eq!(
+                answer[field], expected[field],
+                "{what}: HTTP and command line differ in {field}"
+            );
         }
+        checked += 1;
     }
     assert_eq!(checked, 90);
     server.stop().await;

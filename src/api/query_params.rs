@@ -65,6 +65,18 @@ impl Params {
         }
     }
 
+    /// An integer from 1 to `max`.
+    fn count(&self, name: &str, default: usize, max: usize) -> Result<usize, ApiError> {
+        let expected = format!("an integer from 1 to {max}");
+        match self.parsed::<usize>(name, &expected)?.unwrap_or(default) {
+            n if (1..=max).contains(&n) => Ok(n),
+            n => Err(ApiError::parameter(
+                name,
+                format!("expected {expected}, got {n}"),
+            )),
+        }
+    }
+
     fn boolean(&self, name: &str, default: bool) -> Result<bool, ApiError> {
         match self.0.get(name).map(|v| v.trim().to_ascii_lowercase()) {
             None => Ok(default),
@@ -152,15 +164,7 @@ impl PlanningQuery for GraspQuery {
                 ));
             }
         };
-        let samples = params
-            .parsed::<usize>("samples", &format!("an integer from 1 to {MAX_SAMPLES}"))?
-            .unwrap_or(defaults.samples);
-        if !(1..=MAX_SAMPLES).contains(&samples) {
-            return Err(ApiError::parameter(
-                "samples",
-                format!("expected an integer from 1 to {MAX_SAMPLES}, got {samples}"),
-            ));
-        }
+        let samples = params.count("samples", defaults.samples, MAX_SAMPLES)?;
         Ok(Self(GraspRequest {
             hand,
             mu: params.number(
@@ -206,17 +210,8 @@ fn robot_id(parts: &Parts) -> Result<Option<String>, ApiError> {
 pub fn experience_page(uri: &Uri) -> Result<ExperiencePage, ApiError> {
     let params = Params::parse(uri, &["limit", "after", "robot_id"])?;
     let defaults = ExperiencePage::default();
-    let limit = params
-        .parsed::<usize>("limit", &format!("an integer from 1 to {MAX_PAGE}"))?
-        .unwrap_or(defaults.limit);
-    if !(1..=MAX_PAGE).contains(&limit) {
-        return Err(ApiError::parameter(
-            "limit",
-            format!("expected an integer from 1 to {MAX_PAGE}, got {limit}"),
-        ));
-    }
     Ok(ExperiencePage {
-        limit,
+        limit: params.count("limit", defaults.limit, MAX_PAGE)?,
         after: params.parsed("after", "an entry id (integer)")?,
         robot_id: params.0.get("robot_id").cloned(),
     })

@@ -79,15 +79,7 @@ mod tests {
 
     #[test]
     fn a_tetrahedron_is_subdivided_past_the_target() {
-        let mesh = TriMesh::new(
-            vec![
-                Point::new(0.0, 0.0, 0.0),
-                Point::new(1.0, 0.0, 0.0),
-                Point::new(0.0, 1.0, 0.0),
-                Point::new(0.0, 0.0, 1.0),
-            ],
-            vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
-        );
+        let mesh = TriMesh::unit_tetrahedron();
         let cloud = interpolate(
             &mesh,
             &InterpolateOptions {

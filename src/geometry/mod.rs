@@ -1,5 +1,6 @@
 //! The geometry base every stage builds on: validated point clouds, closed triangle meshes,
-//! convex hulls, mass properties and the 3-D Delaunay tetrahedralization.
+//! convex hulls, mass properties, the 3-D Delaunay tetrahedralization and ray and
+//! nearest-point queries on a mesh.
 //!
 //! One scalar type for the whole crate: [`Real`] (`f64`), metres.
 
@@ -7,6 +8,7 @@ mod convex_hull;
 mod delaunay3;
 mod mass_properties;
 mod point_cloud;
+mod surface_rays;
 mod surface_sample;
 mod tri_mesh;
 
@@ -14,6 +16,7 @@ pub use convex_hull::{HullError, convex_hull};
 pub use delaunay3::{Delaunay3, DelaunayError, NO_TET, Tet};
 pub use mass_properties::{MassProperties, principal_axes};
 pub use point_cloud::{CloudError, PointCloud, bounding_box};
+pub use surface_rays::{Crossing, SurfaceError, SurfaceRays};
 pub use surface_sample::surface_sample;
 pub use tri_mesh::{MeshTopology, TriMesh};
 

@@ -4,14 +4,26 @@
 //! parry's own ray casts report the first hit only (CRATES.md); Algorithm 1 needs all
 //! intersections i_1, …, i_l to choose an outward one, so the BVH leaves whose boxes the
 //! ray meets are walked and each candidate triangle is intersected here (Möller–Trumbore,
-//! `f64`). The same walk answers point-in-solid by crossing parity.
+//! `f64`). The same walk answers point-in-solid by crossing parity; parry's projection
+//! answers the nearest surface point. The grasp search, the experience adaptation and the
+//! segmentation's mirroring centre all query a mesh through this.
 
 use parry3d_f64::math::Vector as PVector;
 use parry3d_f64::query::{PointQuery, PointQueryWithLocation, Ray};
 use parry3d_f64::shape::TriMesh as ParryMesh;
 
-use super::error::GraspError;
-use crate::geometry::{Point, Real, TriMesh, Vector};
+use super::{Point, Real, TriMesh, Vector};
+
+/// Why a mesh cannot be prepared for ray queries.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SurfaceError {
+    #[error("the mesh has no faces")]
+    NoFaces,
+    #[error("face {face} refers to a vertex out of range")]
+    BadFace { face: usize },
+    #[error("building the ray-query tree: {0}")]
+    Bvh(String),
+}
 
 /// One crossing of a ray with the surface.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,22 +53,22 @@ fn to_parry(p: &Point) -> PVector {
 
 impl SurfaceRays {
     /// Builds the BVH of `mesh`. Fails on a mesh without faces or with out-of-range indices.
-    pub fn new(mesh: &TriMesh) -> Result<Self, GraspError> {
+    pub fn new(mesh: &TriMesh) -> Result<Self, SurfaceError> {
         if mesh.faces.is_empty() {
-            return Err(GraspError::EmptyMesh);
+            return Err(SurfaceError::NoFaces);
         }
         if let Some(face) = mesh
             .faces
             .iter()
             .position(|f| f.iter().any(|&v| v as usize >= mesh.vertices.len()))
         {
-            return Err(GraspError::BadFace { face });
+            return Err(SurfaceError::BadFace { face });
         }
         let parry = ParryMesh::new(
             mesh.vertices.iter().map(to_parry).collect(),
             mesh.faces.clone(),
         )
-        .map_err(|e| GraspError::Bvh(e.to_string()))?;
+        .map_err(|e| SurfaceError::Bvh(e.to_string()))?;
         let corners = (0..mesh.faces.len())
             .map(|f| mesh.triangle(f).map(|p| p.coords))
             .collect();

@@ -46,6 +46,21 @@ impl TriMesh {
         Self { vertices, faces }
     }
 
+    /// The tetrahedron on the origin and the three unit points of the axes, outward (a
+    /// fixture of the unit tests).
+    #[cfg(test)]
+    pub(crate) fn unit_tetrahedron() -> Self {
+        Self::new(
+            vec![
+                Point::new(0.0, 0.0, 0.0),
+                Point::new(1.0, 0.0, 0.0),
+                Point::new(0.0, 1.0, 0.0),
+                Point::new(0.0, 0.0, 1.0),
+            ],
+            vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+        )
+    }
+
     /// The axis-aligned box from `min` to `max`, 8 vertices and 12 outward faces: vertex
     /// `i` has the `max` coordinate on x for i in {1, 2, 5, 6}, on y for {2, 3, 6, 7}, on z
     /// for {4..8}; faces 0–1 are the bottom (z = min), 2–3 the top, then y = min, y = max,
@@ -219,47 +234,42 @@ fn link_components(edges: &[(u32, u32)]) -> usize {
 mod tests {
     use super::*;
 
-    pub(crate) fn tetrahedron() -> TriMesh {
-        TriMesh::new(
-            vec![
-                Point::new(0.0, 0.0, 0.0),
-                Point::new(1.0, 0.0, 0.0),
-                Point::new(0.0, 1.0, 0.0),
-                Point::new(0.0, 0.0, 1.0),
-            ],
-            vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
-        )
-    }
-
     #[test]
     fn a_tetrahedron_is_closed_and_manifold() {
-        assert!(tetrahedron().topology().is_closed_manifold());
+        assert!(TriMesh::unit_tetrahedron().topology().is_closed_manifold());
     }
 
     #[test]
     fn a_missing_face_leaves_three_boundary_edges() {
-        let mut mesh = tetrahedron();
+        let mut mesh = TriMesh::unit_tetrahedron();
         mesh.faces.pop();
         assert_eq!(mesh.topology().boundary_edges, 3);
     }
 
     #[test]
     fn a_flipped_face_is_misoriented() {
-        let mut mesh = tetrahedron();
+        let mut mesh = TriMesh::unit_tetrahedron();
         mesh.faces[3] = [1, 3, 2];
         assert_eq!(mesh.topology().misoriented_edges, 3);
     }
 
     #[test]
     fn two_tetrahedra_sharing_a_vertex_are_not_manifold() {
-        let mut mesh = tetrahedron();
+        let mut mesh = TriMesh::unit_tetrahedron();
         let offset = Vector::new(-1.0, -1.0, -1.0);
         let base = mesh.vertices.len() as u32;
-        mesh.vertices
-            .extend(tetrahedron().vertices[1..].iter().map(|p| p + offset));
+        mesh.vertices.extend(
+            TriMesh::unit_tetrahedron().vertices[1..]
+                .iter()
+                .map(|p| p + offset),
+        );
         // Share vertex 0 with the first tetrahedron: the copies of vertices 1, 2, 3 follow.
         let map = |v: u32| if v == 0 { 0 } else { base + v - 1 };
-        let copy: Vec<[u32; 3]> = tetrahedron().faces.iter().map(|f| f.map(map)).collect();
+        let copy: Vec<[u32; 3]> = TriMesh::unit_tetrahedron()
+            .faces
+            .iter()
+            .map(|f| f.map(map))
+            .collect();
         mesh.faces.extend(copy);
         let topology = mesh.topology();
         assert_eq!(topology.non_manifold_vertices, 1);

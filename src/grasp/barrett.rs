@@ -17,7 +17,7 @@
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
 
 use super::contact::Contact;
-use super::ray_crossings::{Crossing, SurfaceRays};
+use crate::geometry::{Crossing, SurfaceRays};
 use crate::geometry::{Point, Real, Vector};
 
 /// Slope of the palm-distance estimate of Algorithm 2 (mm per mm: dimensionless).

@@ -1,6 +1,6 @@
 //! Why a grasp could not be scored or planned.
 
-use crate::geometry::Real;
+use crate::geometry::{Real, SurfaceError};
 
 /// Errors of the grasp stage. Messages are lowercase and name the offending value.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -41,4 +41,14 @@ pub enum GraspError {
     /// Every sample failed before it had three contacts (rays that never left the surface).
     #[error("no contact triplet could be formed in {sampled} samples")]
     NoTriplet { sampled: usize },
+}
+
+impl From<SurfaceError> for GraspError {
+    fn from(error: SurfaceError) -> Self {
+        match error {
+            SurfaceError::NoFaces => Self::EmptyMesh,
+            SurfaceError::BadFace { face } => Self::BadFace { face },
+            SurfaceError::Bvh(message) => Self::Bvh(message),
+        }
+    }
 }

@@ -30,7 +30,7 @@ use super::barrett::{BarrettPose, barrett_pose};
 use super::contact::Contact;
 use super::grasp_plan::HandConfig;
 use super::options::HandKind;
-use super::ray_crossings::{Crossing, SurfaceRays};
+use crate::geometry::{Crossing, SurfaceRays};
 use crate::geometry::{Point, Real, Vector};
 
 /// Aw: palm centre to a finger's base (spread) axis, metres (BH8 manual, D-H table).

@@ -15,11 +15,11 @@ mod grasp_plan;
 mod hand_model;
 mod object_frame;
 mod options;
-mod ray_crossings;
 mod search;
 mod triplet_sampling;
 mod wrench_hull;
 
+pub use crate::geometry::{Crossing, SurfaceRays};
 pub use barrett::{
     BarrettPose, PALM_DISTANCE_AT_ZERO, PALM_DISTANCE_SLOPE, barrett_pose, circumcircle,
 };
@@ -34,7 +34,6 @@ pub use grasp_plan::{Grasp, GraspPlan, HandConfig, SearchStats};
 pub use hand_model::{HandSolids, barrett_config, collides, hand_solids};
 pub use object_frame::ObjectFrame;
 pub use options::{GraspOptions, HandKind};
-pub use ray_crossings::{Crossing, SurfaceRays};
 pub use search::{BLOCK, plan_grasp};
 pub use triplet_sampling::{SampleFailure, sample_triplet};
 pub use wrench_hull::{

@@ -26,8 +26,8 @@ use super::grasp_plan::{Grasp, GraspPlan, HandConfig, SearchStats};
 use super::hand_model::barrett_config;
 use super::object_frame::ObjectFrame;
 use super::options::{GraspOptions, HandKind};
-use super::ray_crossings::SurfaceRays;
 use super::triplet_sampling::sample_triplet;
+use crate::geometry::SurfaceRays;
 use crate::geometry::{Real, TriMesh};
 
 /// Samples evaluated in parallel between two threshold checks. Fixed (not the thread

@@ -27,7 +27,7 @@ use rand_distr::StandardNormal;
 
 use super::contact::Contact;
 use super::eps_l1::tangent_basis;
-use super::ray_crossings::{Crossing, SurfaceRays};
+use crate::geometry::{Crossing, SurfaceRays};
 use crate::geometry::{Point, Real, TriMesh, Vector};
 
 /// Why a sample produced no triplet (it still counts as one of the N samples).

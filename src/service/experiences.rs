@@ -57,11 +57,7 @@ impl Service {
 
     pub async fn delete_experience(&self, id: i64) -> Result<(), ServiceError> {
         match self.experience.delete(id).await? {
-            true => {
-                self.metrics
-                    .set_experience_entries(self.experience.index().len());
-                Ok(())
-            }
+            true => Ok(()),
             false => Err(ServiceError::ExperienceNotFound(id)),
         }
     }
@@ -89,8 +85,7 @@ impl Service {
             text.push_str(&serde_json::to_string(e).expect("an entry serialises"));
             text.push('\n');
         }
-        let last = page.experiences.last().map(|e| e.id);
-        Ok((text, page.next_after.and(last)))
+        Ok((text, page.next_after))
     }
 
     /// Stores every entry of an NDJSON export that is not here yet, all or nothing. Ids,
@@ -133,19 +128,14 @@ impl Service {
                 ..stored
             });
         }
-        let report = self.experience.import(entries).await?;
-        self.metrics
-            .set_experience_entries(self.experience.index().len());
-        Ok(report)
+        Ok(self.experience.import(entries).await?)
     }
 }
 
-/// An export line: an entry, with the table's fields optional.
+/// An export line: an entry, with the table's fields optional (the other site's `id` and
+/// `reliability` are ignored, as any unknown field).
 #[derive(serde::Deserialize)]
 struct ImportedEntry {
-    #[serde(default)]
-    #[allow(dead_code)] // the other site's id, read and dropped
-    id: Option<i64>,
     #[serde(default)]
     content_hash: String,
     #[serde(default)]

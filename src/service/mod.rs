@@ -56,7 +56,6 @@ impl Service {
         recall: RecallOptions,
         metrics: Arc<Metrics>,
     ) -> Self {
-        metrics.set_experience_entries(experience.index().len());
         Self {
             pool,
             database,
@@ -74,6 +73,13 @@ impl Service {
     /// The worker pool (its size, and draining it at shutdown).
     pub fn pool(&self) -> &WorkerPool {
         &self.pool
+    }
+
+    /// Every metric in the Prometheus text format, the experience table's size read now.
+    pub fn render_metrics(&self) -> String {
+        self.metrics
+            .set_experience_entries(self.experience.index().len());
+        self.metrics.render()
     }
 
     /// The metrics every layer records into.

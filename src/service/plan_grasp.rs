@@ -2,7 +2,6 @@
 //! looked up in the experience table first (a known object gets a stored grasp, adapted);
 //! otherwise it is searched, and what was found is stored when the request lets it learn.
 
-use crate::descriptor::DescriptorOptions;
 use crate::experience::Inserted;
 use crate::grasp::{GraspOptions, HandKind};
 use crate::io::CloudFormat;
@@ -72,7 +71,6 @@ impl Service {
         let options = PlanOptions {
             analyze: AnalyzeOptions {
                 seed: request.seed,
-                descriptor: Some(DescriptorOptions::default()),
                 ..AnalyzeOptions::default()
             },
             grasp: GraspOptions {
@@ -126,8 +124,6 @@ impl Service {
             .await?;
         if created {
             self.metrics.record_stored();
-            self.metrics
-                .set_experience_entries(self.experience.index().len());
         }
         Ok(Planned {
             plan,
