@@ -102,6 +102,28 @@ fn morton_order(points: &[Point]) -> Vec<usize> {
     order
 }
 
+/// `OTHER_TWO[i][j]`: the two local vertex indices of a tetrahedron other than `i` and `j`.
+const OTHER_TWO: [[[usize; 2]; 4]; 4] = {
+    let mut table = [[[0; 2]; 4]; 4];
+    let mut i = 0;
+    while i < 4 {
+        let mut j = 0;
+        while j < 4 {
+            let (mut e, mut k) = (0, 0);
+            while k < 4 {
+                if k != i && k != j && e < 2 {
+                    table[i][j][e] = k;
+                    e += 1;
+                }
+                k += 1;
+            }
+            j += 1;
+        }
+        i += 1;
+    }
+    table
+};
+
 struct Builder {
     points: Vec<Point>,
     tets: Vec<Tet>,
@@ -113,6 +135,11 @@ struct Builder {
     // Scratch space reused by every insertion.
     cavity: Vec<u32>,
     in_cavity: Vec<bool>,
+    /// The insertion (counted from 1) for which a tetrahedron was last tested and left out of
+    /// the cavity, and for which that test found the point exactly on its circumsphere.
+    round: u32,
+    tested: Vec<u32>,
+    tie: Vec<u32>,
     /// Cavity boundary faces: the cavity tetrahedron (a copy: its slot is reused), its id,
     /// and the local index of the face.
     boundary: Vec<(Tet, u32, usize)>,
@@ -159,6 +186,9 @@ impl Builder {
             duplicates: Vec::new(),
             cavity: Vec::new(),
             in_cavity: vec![false],
+            round: 0,
+            tested: vec![0],
+            tie: vec![0],
             boundary: Vec::new(),
             edges: Vec::new(),
             edge_head: vec![NO_TET; input.len() + 4],
@@ -217,6 +247,8 @@ impl Builder {
         }
         // The cavity: every tetrahedron whose circumsphere strictly contains p, grown from the
         // one that contains it (they form a connected, star-shaped region).
+        self.round += 1;
+        let round = self.round;
         self.cavity.clear();
         self.cavity.push(start);
         self.in_cavity[start as usize] = true;
@@ -225,14 +257,27 @@ impl Builder {
             let t = self.cavity[next];
             next += 1;
             for n in self.tets[t as usize].neighbors {
-                if n != NO_TET && !self.in_cavity[n as usize] && self.in_sphere(n, p) > 0.0 {
+                if n == NO_TET || self.in_cavity[n as usize] || self.tested[n as usize] == round {
+                    continue;
+                }
+                let s = self.in_sphere(n, p);
+                if s > 0.0 {
                     self.in_cavity[n as usize] = true;
                     self.cavity.push(n);
+                } else {
+                    self.tested[n as usize] = round;
+                    if s == 0.0 {
+                        self.tie[n as usize] = round;
+                    }
                 }
             }
         }
-        // With ties (p on a circumsphere) a boundary face may be coplanar with p: grow the
-        // cavity over such faces until every new tetrahedron has positive volume.
+        // A boundary face between a cavity tetrahedron A and an outside one B: p is inside A's
+        // circumsphere and, when B's test was strictly negative, strictly outside B's, so p is
+        // strictly on A's side of the radical plane of the two spheres, which is the plane of
+        // the shared face: the new tetrahedron is positive. Only with ties (p on B's sphere, or
+        // B added below untested) may the face be coplanar with p: grow the cavity over such
+        // faces until every new tetrahedron has positive volume.
         loop {
             self.boundary.clear();
             let mut grown = false;
@@ -244,9 +289,11 @@ impl Builder {
                     if n != NO_TET && self.in_cavity[n as usize] {
                         continue;
                     }
+                    let certain = n == NO_TET
+                        || (self.tested[n as usize] == round && self.tie[n as usize] != round);
                     let mut v = tet.vertices;
                     v[i] = p;
-                    if self.orient(v) <= 0.0 && n != NO_TET {
+                    if !certain && self.orient(v) <= 0.0 {
                         self.in_cavity[n as usize] = true;
                         self.cavity.push(n);
                         grown = true;
@@ -291,16 +338,9 @@ impl Builder {
                 if j == i {
                     continue;
                 }
-                let mut edge = [0u32; 2];
-                let mut e = 0;
-                for (k, &v) in vertices.iter().enumerate() {
-                    if k != i && k != j {
-                        edge[e] = v;
-                        e += 1;
-                    }
-                }
-                edge.sort_unstable();
-                self.pair_through_edge(edge, new, j);
+                let [k, l] = OTHER_TWO[i][j];
+                let (a, b) = (vertices[k], vertices[l]);
+                self.pair_through_edge([a.min(b), a.max(b)], new, j);
             }
             self.last = new;
         }
@@ -338,6 +378,8 @@ impl Builder {
             self.tets.push(tet);
             self.alive.push(true);
             self.in_cavity.push(false);
+            self.tested.push(0);
+            self.tie.push(0);
             (self.tets.len() - 1) as u32
         }
     }
