@@ -73,7 +73,8 @@ impl Delaunay3 {
     }
 }
 
-fn coord(p: &Point) -> Coord3D<Real> {
+/// `p` as the exact predicates take it.
+pub(super) fn coord(p: &Point) -> Coord3D<Real> {
     Coord3D {
         x: p.x,
         y: p.y,
@@ -334,11 +335,10 @@ impl Builder {
             }
             // Faces through p are opposite the other three vertices; they are paired below by
             // the edge of the boundary face they contain.
-            for j in 0..4 {
+            for (j, &[k, l]) in OTHER_TWO[i].iter().enumerate() {
                 if j == i {
                     continue;
                 }
-                let [k, l] = OTHER_TWO[i][j];
                 let (a, b) = (vertices[k], vertices[l]);
                 self.pair_through_edge([a.min(b), a.max(b)], new, j);
             }
