@@ -1,6 +1,7 @@
 //! Issue 2's benchmarks: `analyze` of a 10,000-point cloud end to end (≤ 100 ms median; the
 //! paper needed about 4.3 s for these stages), and meshing 2,000 points (≤ 30 ms), with the
-//! Delaunay tetrahedralization alone; and issue 5's whole grasp for 10,000-point clouds.
+//! Delaunay tetrahedralization alone and the convex hull of 10,000 points (with parry's, which
+//! ours replaced, beside it); and issue 5's whole grasp for 10,000-point clouds.
 //! Run with `cargo bench --bench analyze`.
 //!
 //! The clouds are drawn uniformly from the dev duck's and the dev mug's true meshes
@@ -12,7 +13,7 @@ mod common;
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use graspd::geometry::{Delaunay3, PointCloud, surface_sample};
+use graspd::geometry::{Delaunay3, PointCloud, convex_hull, surface_sample};
 use graspd::planner::{AnalyzeOptions, Cancel, PlanOptions, analyze, plan};
 use graspd::reconstruct::{ReconstructOptions, reconstruct};
 
@@ -22,6 +23,18 @@ fn benches(c: &mut Criterion) {
     for id in ["duck", "mug"] {
         let mesh = common::true_mesh(id);
         let dense = surface_sample(&mesh, 10_000, 1).expect("a mesh with area");
+        // The cloud's hull (SPEC step 7): ours, and parry's Quickhull it replaced.
+        group.bench_function(format!("hull {id}, 10000 points"), |b| {
+            b.iter(|| convex_hull(black_box(dense.points())))
+        });
+        let parry_points: Vec<parry3d_f64::math::Vector> = dense
+            .points()
+            .iter()
+            .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
+            .collect();
+        group.bench_function(format!("parry hull {id}, 10000 points"), |b| {
+            b.iter(|| parry3d_f64::transformation::try_convex_hull(black_box(&parry_points)))
+        });
         group.bench_function(format!("analyze {id}, 10000 points"), |b| {
             b.iter(|| {
                 analyze(

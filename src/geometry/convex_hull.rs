@@ -8,8 +8,12 @@
 //! points are handed to the new faces they are above, or dropped as inside. (A point above a
 //! removed face and outside the new hull is always above one of the new faces: the segment
 //! from the removed face to it leaves the hull through the cone, never through an old face.)
-//! Points on a face's plane are not above it, so the hull's vertices are extreme points and
-//! its faces are a triangulation of its facets.
+//! A point is kept as a candidate only when it is above a face by more than the rounding
+//! error of the face's plane; coplanar samples of a flat side are taken as on the hull. So
+//! the hull's vertices are extreme points, its faces a triangulation of its facets, and every
+//! input point is inside it or within about 1e-13 of the coordinates' magnitude of its
+//! boundary. Which faces a new point sees is decided exactly, so the horizon is always one
+//! simple loop and the hull stays closed and convex.
 //!
 //! parry's Quickhull is the reference the tests hold this one to; it is several times slower
 //! on the 10,000-point clouds of a request (it allocates per face and per point).
@@ -245,13 +249,21 @@ impl<'a> Quickhull<'a> {
         above(a, b, c, p)
     }
 
-    /// Gives each of `candidates` to the first of `faces` it is strictly above; the others
-    /// are inside (or on) the hull and dropped.
+    /// Whether `p` is above face `f` by more than the plane's rounding error. Points that
+    /// lie on a face's plane within it (coplanar samples of a flat side, where the exact
+    /// test would take its slow stages for every one) are taken as on the hull.
+    fn is_clearly_above(&self, f: u32, p: &Point) -> bool {
+        let plane = &self.faces[f as usize].plane;
+        plane.height(p) > plane.tolerance
+    }
+
+    /// Gives each of `candidates` to the first of `faces` it is clearly above; the others
+    /// are inside the hull, or on it within rounding, and dropped.
     fn assign(&mut self, candidates: &[u32], faces: &[u32]) {
         for &q in candidates {
             let p = &self.points[q as usize];
             for &f in faces {
-                if self.is_above(f, p) {
+                if self.is_clearly_above(f, p) {
                     let distance = self.faces[f as usize].plane.height(p);
                     let face = &mut self.faces[f as usize];
                     if face.far == NONE || distance > face.far_distance {
@@ -395,13 +407,19 @@ mod tests {
         MassProperties::of(&mesh).unwrap().volume
     }
 
-    /// Closed, outward, convex (no point above any face), and every input point inside.
+    /// Closed, outward, and every input point inside, but for rounding (no farther above any
+    /// face's plane than 1e-12 of the coordinates' magnitude).
     fn assert_hull(points: &[Point], hull: &TriMesh) {
         assert!(hull.topology().is_closed_manifold());
+        let magnitude = points.iter().map(|p| p.coords.amax()).fold(0.0, Real::max);
         for f in 0..hull.faces.len() {
             let [a, b, c] = hull.triangle(f);
+            let n = (b - a).cross(&(c - a)).normalize();
             for p in points {
-                assert!(!above(&a, &b, &c, p), "a point above hull face {f}");
+                assert!(
+                    n.dot(&(p - a)) <= 1e-12 * magnitude,
+                    "a point above hull face {f}"
+                );
             }
         }
         assert!(MassProperties::of(hull).unwrap().volume > 0.0);
