@@ -21,7 +21,8 @@ fn mesh_of(cloud: &PointCloud) -> TriMesh {
 
 fn segmented(mesh: &TriMesh) -> (MassProperties, Segmentation) {
     let mass = MassProperties::of(mesh).expect("a closed mesh");
-    let s = segment(mesh, &mass, &SegmentOptions::default());
+    let convexity = mass.volume / hull_volume(mesh);
+    let s = segment(mesh, &mass, convexity, &SegmentOptions::default());
     (mass, s)
 }
 

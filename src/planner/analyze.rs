@@ -109,9 +109,10 @@ pub fn analyze(
 /// Segments an analysed object (paper III) and reports its parts.
 pub fn segment_analysis(analysis: &mut Analysis, options: &SegmentOptions) {
     let (mesh, mass) = (&analysis.mesh, &analysis.mass);
+    let convexity = analysis.object.convexity;
     let segmentation = analysis
         .timings
-        .time("segment", || segment(mesh, mass, options));
+        .time("segment", || segment(mesh, mass, convexity, options));
     analysis.object.parts = segmentation.parts.len().max(1);
     analysis.object.convexity_gain = segmentation.convexity_gain;
     analysis.segmentation = Some(segmentation);

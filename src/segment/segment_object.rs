@@ -12,8 +12,9 @@ use crate::geometry::{MassProperties, Point, Real, TriMesh, convex_hull};
 
 /// Splits the closed, outward `mesh` (with mass properties `mass`) into graspable parts.
 ///
-/// Objects whose convexity is at least `options.complexity_threshold` come back whole, as one
-/// part. Otherwise: the core is extracted by spherical mirroring (eqs. (6)–(7)) about the
+/// `convexity` is the object's, as reported (its volume over the hull of the measured cloud),
+/// so that the object is segmented exactly when it was called complex; objects whose
+/// convexity is at least `options.complexity_threshold` come back whole, as one part. Otherwise: the core is extracted by spherical mirroring (eqs. (6)–(7)) about the
 /// centre of mass, or about a point inside the solid when that is outside (see
 /// [`mirror_center`]); its hull is scaled by each of the trial scales about the hull's centroid and
 /// the mesh cut at each (in parallel); the cut with the least sum of part hull volumes is kept,
@@ -21,13 +22,12 @@ use crate::geometry::{MassProperties, Point, Real, TriMesh, convex_hull};
 /// trial's hull sum (or, after refinement, the parts' hull sum) is below the object's hull
 /// volume, the object is left whole.
 /// Degenerate cases (a core spanning no volume) also leave the object whole.
-pub fn segment(mesh: &TriMesh, mass: &MassProperties, options: &SegmentOptions) -> Segmentation {
-    let object_hull = hull_volume(&mesh.vertices);
-    let convexity = if object_hull > 0.0 {
-        (mass.volume / object_hull).clamp(0.0, 1.0)
-    } else {
-        1.0
-    };
+pub fn segment(
+    mesh: &TriMesh,
+    mass: &MassProperties,
+    convexity: Real,
+    options: &SegmentOptions,
+) -> Segmentation {
     let whole = || {
         let faces: Vec<u32> = (0..mesh.faces.len() as u32).collect();
         Segmentation {
@@ -42,6 +42,8 @@ pub fn segment(mesh: &TriMesh, mass: &MassProperties, options: &SegmentOptions) 
     if convexity >= options.complexity_threshold {
         return whole();
     }
+    // Cuts are judged against the hull of the mesh's own vertices, as the parts' hulls are.
+    let object_hull = hull_volume(&mesh.vertices);
     let center = mirror_center(mesh, &mass.center_of_mass);
     let Ok(core) = core_vertices(&mesh.vertices, &center) else {
         return whole();

@@ -34,7 +34,8 @@ pub struct Segmentation {
     pub scale: Option<Real>,
     /// Every trial's scale and sum of part hull volumes (m³), in order of scale.
     pub trials: Vec<(Real, Real)>,
-    /// Convexity of the object: volume / hull volume.
+    /// Convexity of the object, as handed to [`segment`](super::segment): volume / hull
+    /// volume.
     pub convexity: Real,
     /// Convexity of the decomposition, Σ part volumes / Σ part hull volumes, minus the
     /// object's convexity (0 when it was not cut).
