@@ -10,8 +10,8 @@ use crate::geometry::{Point, Real, SurfaceRays, TriMesh};
 /// the body's walls while the protrusions hide behind their own roots. When c(O) is outside the
 /// solid (an L, a table, a thin-walled mug: it lies in the air between the limbs), the surface
 /// seen from it is the limbs' inner faces, not a core. In that case the centre is moved into
-/// the solid: to the middle of its thickness under the surface point nearest c(O), i.e. from
-/// that point q with outward normal n, half-way along −n to where a ray leaves the solid.
+/// the solid: to the middle of its thickness under the surface point q nearest c(O), i.e.
+/// half-way from q to where the ray from c(O) through q leaves the solid.
 /// When c(O) is inside the solid (the common case) it is returned unchanged.
 pub fn mirror_center(mesh: &TriMesh, center_of_mass: &Point) -> Point {
     let Ok(surface) = SurfaceRays::new(mesh) else {
@@ -22,10 +22,12 @@ pub fn mirror_center(mesh: &TriMesh, center_of_mass: &Point) -> Point {
         return *center_of_mass;
     }
     let (q, face) = surface.nearest(center_of_mass);
-    let inward = -surface.normal(face);
-    if inward.norm() == 0.0 {
+    // Into the solid along c(O) → q: the face normal where q is inside a face, and a
+    // direction of the normal cone, the same whichever face holds q, where q is an edge or a
+    // corner.
+    let Some(inward) = (q - center_of_mass).try_normalize(0.0) else {
         return *center_of_mass;
-    }
+    };
     // Start the ray a hair inside so that it does not hit the face it starts on.
     let eps = 1e-9 * mesh.bounding_box_diagonal();
     let origin = q + inward * eps;
@@ -56,5 +58,13 @@ mod tests {
         // Below the bottom face: to the middle of the thickness above its nearest point.
         let moved = mirror_center(&cube, &Point::new(0.3, 0.6, -0.2));
         assert!((moved - Point::new(0.3, 0.6, 0.5)).norm() < 1e-6, "{moved}");
+    }
+
+    #[test]
+    fn beyond_a_corner_the_ray_does_not_depend_on_which_face_holds_it() {
+        // The nearest point is the corner (0, 0, 0), shared by six faces: the ray runs from
+        // c(O) through it to the opposite corner, and the centre is the cube's.
+        let moved = mirror_center(&cube(), &Point::new(-0.2, -0.2, -0.2));
+        assert!((moved - Point::new(0.5, 0.5, 0.5)).norm() < 1e-6, "{moved}");
     }
 }
