@@ -173,8 +173,8 @@ fn dev_complex_objects_split_into_closed_parts_that_add_up() {
             assert!(s.convexity_gain > 0.0, "{id}");
         }
     }
-    // The level reached: 9 of the 17 complex dev objects (see the figures printed above).
-    assert!(split >= 9, "only {split} complex dev objects were split");
+    // The level reached: 10 of the 17 complex dev objects (see the figures printed above).
+    assert!(split >= 10, "only {split} complex dev objects were split");
 }
 
 fn transformed(
