@@ -3,13 +3,16 @@
 
 mod common;
 
-use graspd::geometry::{Point, Vector};
+use std::time::Instant;
+
+use graspd::geometry::{
+    MassProperties, NormalHullOptions, Point, Vector, convex_hull, normal_hull, surface_sample,
+};
 use graspd::planner::{Analysis, AnalyzeOptions, Cancel, analyze};
 use graspd::reconstruct::ReconstructOptions;
 use serde_json::Value;
 
 /// One object's measures against the truth.
-#[derive(Clone)]
 struct Row {
     id: String,
     closed: bool,
@@ -105,26 +108,21 @@ fn full_clouds_give_closed_meshes_within_the_bounds() {
         within.len(),
         rows.len()
     );
-    // All bounds but the hull's hold for 27 objects. The hull of 2,000 surface samples misses
-    // the sharp extremities of the shapes made of convex pieces by 2–4 %: the issue's 2 % is
-    // not met at this density (see `dense_clouds_have_the_true_hull`), so it is held here at
-    // the level reached, and the issue stays open on it.
-    let without_hull = rows
+    // Issue 2's bounds hold for 28 objects. The hull is within its 2 % on all 30: the samples'
+    // normals give back the corners and caps that the hull of 2,000 samples cut off by 2–4 %
+    // (`normal_hull`). The two outside miss on the volume alone: the shape sorter's thin walls
+    // (+3.1 %) and the differential carrier's (-3.2 %).
+    let hull_outside: Vec<&str> = rows
         .iter()
-        .filter(|r| {
-            Row {
-                hull: 0.0,
-                ..(*r).clone()
-            }
-            .within_full_bounds()
-        })
-        .count();
+        .filter(|r| r.hull.abs() > 0.02)
+        .map(|r| r.id.as_str())
+        .collect();
     assert!(
-        without_hull >= 27,
-        "only {without_hull} of 30 within the bounds other than the hull's"
+        hull_outside.is_empty(),
+        "hull off by over 2 %: {hull_outside:?}"
     );
     assert!(
-        within.len() >= 19,
+        within.len() >= 28,
         "only {} of 30 within all bounds; outside: {outside:?}",
         within.len()
     );
@@ -262,8 +260,9 @@ fn rescans_scale_the_volume_by_the_cube_and_follow_the_rotation() {
 
 #[test]
 fn dense_clouds_have_the_true_hull() {
-    // The holdout's full clouds have 10,000 points: at that density the hull of the cleaned
-    // cloud is within the issue's 2 % for the shapes whose 2,000-point hulls are not.
+    // The holdout's full clouds have 10,000 points: at that density too the hull is within the
+    // issue's 2 % for the shapes whose plain 2,000-point hulls were not (teddy, bunny, the
+    // shapes made of convex pieces).
     for id in [
         "teddy",
         "bunny",
@@ -289,5 +288,48 @@ fn dense_clouds_have_the_true_hull() {
             row.volume,
             row.hull
         );
+    }
+}
+
+#[test]
+fn the_normal_aided_hull_of_ten_thousand_points_is_timed_against_the_plain_one() {
+    // The cost at the size `analyze` is given at most (`max_points`), on dev meshes from the
+    // coarse shapes made of convex pieces to the finely tessellated smooth ones (the most hull
+    // vertices); the best of 5 runs each, printed with --nocapture. Only the accuracy is held:
+    // the machine is shared.
+    eprintln!(
+        "10,000 points: id, hull vertices, plain ms, hull error, normal-aided extra ms, hull error"
+    );
+    for id in [
+        "bunny",
+        "teddy",
+        "random_640",
+        "duck",
+        "prim_torus",
+        "prim_sphere",
+    ] {
+        let truth = common::object(id)["convex_hull_volume"].as_f64().unwrap();
+        let cloud = surface_sample(&common::true_mesh(id), 10_000, 1).unwrap();
+        let error = |mesh| MassProperties::of(mesh).unwrap().volume / truth - 1.0;
+        let (mut plain_ms, mut extra_ms) = (f64::INFINITY, f64::INFINITY);
+        let (mut plain, mut aided) = (None, None);
+        for _ in 0..5 {
+            let start = Instant::now();
+            let hull = convex_hull(cloud.points()).unwrap();
+            plain_ms = plain_ms.min(start.elapsed().as_secs_f64() * 1e3);
+            let start = Instant::now();
+            let widened = normal_hull(&cloud, &hull, &NormalHullOptions::default());
+            extra_ms = extra_ms.min(start.elapsed().as_secs_f64() * 1e3);
+            (plain, aided) = (Some(hull), Some(widened));
+        }
+        let (plain, aided) = (plain.unwrap(), aided.unwrap());
+        eprintln!(
+            "{id:12} {:5} {plain_ms:6.2} {:+.4} {extra_ms:6.2} {:+.4}",
+            plain.vertices.len(),
+            error(&plain),
+            error(&aided)
+        );
+        assert!(error(&aided).abs() <= 0.005, "{id}: {:+.4}", error(&aided));
+        assert!(error(&aided).abs() <= error(&plain).abs(), "{id}");
     }
 }

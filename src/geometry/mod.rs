@@ -1,12 +1,13 @@
 //! The geometry base every stage builds on: validated point clouds, closed triangle meshes,
-//! convex hulls, mass properties, the 3-D Delaunay tetrahedralization and ray and
-//! nearest-point queries on a mesh.
+//! convex hulls (plain, and widened by the samples' normals), mass properties, the 3-D
+//! Delaunay tetrahedralization and ray and nearest-point queries on a mesh.
 //!
 //! One scalar type for the whole crate: [`Real`] (`f64`), metres.
 
 mod convex_hull;
 mod delaunay3;
 mod mass_properties;
+mod normal_hull;
 mod point_cloud;
 mod surface_rays;
 mod surface_sample;
@@ -15,6 +16,7 @@ mod tri_mesh;
 pub use convex_hull::{HullError, convex_hull};
 pub use delaunay3::{Delaunay3, DelaunayError, NO_TET, Tet};
 pub use mass_properties::{MassProperties, principal_axes};
+pub use normal_hull::{NormalHullOptions, normal_hull};
 pub use point_cloud::{CloudError, PointCloud, bounding_box};
 pub use surface_rays::{Crossing, SurfaceError, SurfaceRays};
 pub use surface_sample::surface_sample;

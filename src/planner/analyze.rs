@@ -8,7 +8,9 @@ use crate::cloud::{
     interpolate, long_face_vertices, random_reduction, smooth,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
-use crate::geometry::{MassProperties, PointCloud, Real, TriMesh, convex_hull};
+use crate::geometry::{
+    MassProperties, NormalHullOptions, PointCloud, Real, TriMesh, convex_hull, normal_hull,
+};
 use crate::reconstruct::{
     ReconstructError, ReconstructOptions, Reconstruction, confidence, reconstruct,
 };
@@ -28,6 +30,8 @@ pub struct AnalyzeOptions {
     pub decimate: DecimateOptions,
     pub interpolate: InterpolateOptions,
     pub reconstruct: ReconstructOptions,
+    /// The cloud's hull widened by its normals, when it has them (default: see the type).
+    pub hull: NormalHullOptions,
     /// Segmentation of complex objects (paper III; default: the paper's parameters).
     pub segment: SegmentOptions,
     /// Compute the shape descriptor with these options (default: not computed).
@@ -45,6 +49,7 @@ impl Default for AnalyzeOptions {
             decimate: DecimateOptions::default(),
             interpolate: InterpolateOptions::default(),
             reconstruct: ReconstructOptions::default(),
+            hull: NormalHullOptions::default(),
             segment: SegmentOptions::default(),
             descriptor: None,
         }
@@ -62,7 +67,8 @@ pub struct ObjectReport {
     pub principal_axes: [[Real; 3]; 3],
     /// m².
     pub surface_area: Real,
-    /// Volume of the mesh's convex hull, m³.
+    /// Volume of the object's convex hull, m³: the cloud's hull widened by the samples' tangent
+    /// planes when the cloud has normals, the mesh's for a noisy cloud.
     pub hull_volume: Real,
     /// volume / hull_volume, in [0, 1] (eq. (2)).
     pub convexity: Real,
@@ -206,13 +212,15 @@ pub fn analyze_shape(
     let mass = timings.time("measure", || MassProperties::of(&mesh));
     let mass = mass.ok_or(PlanError::Mesh(ReconstructError::NoSurface))?;
     // Paper II-D: the hull of the cloud, every cleaned point rather than the decimated ones,
-    // so that extremities the decimation thinned still count; but in a noisy cloud the
-    // extreme points are the noise, and the mesh's own hull is the better measure.
+    // so that extremities the decimation thinned still count, widened by the samples' tangent
+    // planes where the cloud has normals (the hull of samples cuts off every corner and cap
+    // between them); but in a noisy cloud the extreme points are the noise, and the mesh's
+    // own hull is the better measure.
     let hull = match noisy {
         true => timings
             .time("measure", || convex_hull(&mesh.vertices))
             .unwrap_or(hull),
-        false => hull,
+        false => timings.time("hull", || normal_hull(&clean, &hull, &options.hull)),
     };
     let hull_volume = MassProperties::of(&hull)
         .map_or(mass.volume, |h| h.volume)
