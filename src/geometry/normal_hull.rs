@@ -171,47 +171,12 @@ pub fn normal_hull(cloud: &PointCloud, hull: &TriMesh, options: &NormalHullOptio
         return hull.clone();
     }
     // The extra points are outside the plain hull, so the new one spans at least its volume.
-    // Quickhull goes wrong on points exactly on common planes (a corner is on three faces'
-    // planes with all their samples): each point is moved by a fixed pseudo-random 1e-9 of
-    // the diagonal, far below the coordinates' rounding, and the hull's vertices are put back.
-    let jitter = cell;
-    let moved: Vec<Point> = points
-        .iter()
-        .enumerate()
-        .map(|(k, p)| p + scatter(k as u64) * jitter)
-        .collect();
-    let Ok(mut widened) = convex_hull(&moved) else {
-        return hull.clone();
-    };
-    let bits = |p: &Point| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
-    let original: HashMap<[u64; 3], Point> = moved
-        .iter()
-        .zip(&points)
-        .map(|(m, p)| (bits(m), *p))
-        .collect();
-    for v in &mut widened.vertices {
-        if let Some(p) = original.get(&bits(v)) {
-            *v = *p;
-        }
-    }
-    widened
+    // A corner lies on three faces' planes with all their samples: the hull's exact
+    // orientation tests keep such coplanar points from breaking it.
+    convex_hull(&points).unwrap_or_else(|_| hull.clone())
 }
 
-/// A fixed pseudo-random vector with components in [-0.5, 0.5) for `k` (splitmix64).
-fn scatter(k: u64) -> Vector {
-    let mut state = k.wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    let mut next = || {
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as Real / (1u64 << 53) as Real - 0.5
-    };
-    Vector::new(next(), next(), next())
-}
-
-/// The sample at each hull vertex: parry returns the input coordinates themselves.
+/// The sample at each hull vertex: the hull's vertices are the input coordinates themselves.
 fn samples_at_vertices(points: &[Point], hull: &TriMesh) -> Vec<Option<usize>> {
     let bits = |p: &Point| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
     let index: HashMap<[u64; 3], usize> = hull

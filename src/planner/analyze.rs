@@ -3,6 +3,8 @@
 use serde::Serialize;
 
 use super::{Cancel, PlanError, Timings};
+use std::time::Instant;
+
 use crate::cloud::{
     DecimateOptions, DenoiseOptions, InterpolateOptions, SmoothOptions, decimate, denoise,
     interpolate, long_face_vertices, random_reduction, smooth,
@@ -148,6 +150,87 @@ pub fn analyze_shape(
     let hull = timings
         .time("hull", || convex_hull(clean.points()))
         .map_err(|_| PlanError::Coplanar)?;
+    // Paper II-D: the hull of the cloud, every cleaned point rather than the decimated ones,
+    // so that extremities the decimation thinned still count, widened by the samples' tangent
+    // planes where the cloud has normals (the hull of samples cuts off every corner and cap
+    // between them); but in a noisy cloud the extreme points are the noise, and the mesh's
+    // own hull is the better measure. The widening only measures the object, so it runs on
+    // the other core while the mesh is built.
+    let (widened, built) = rayon::join(
+        || {
+            (!noisy).then(|| {
+                let started = Instant::now();
+                let widened = normal_hull(&clean, &hull, &options.hull);
+                (widened, started.elapsed().as_secs_f64() * 1e3)
+            })
+        },
+        || {
+            let mut mesh_timings = Timings::default();
+            let built = build_mesh(&clean, &hull, options, cancel, &mut mesh_timings);
+            (built, mesh_timings)
+        },
+    );
+    let (built, mesh_timings) = built;
+    timings.extend(&mesh_timings);
+    let (samples, mesh, mesh_confidence) = built?;
+    cancel.check()?;
+
+    let mass = timings.time("measure", || MassProperties::of(&mesh));
+    let mass = mass.ok_or(PlanError::Mesh(ReconstructError::NoSurface))?;
+    let hull = match widened {
+        Some((widened, ms)) => {
+            timings.add("hull", ms);
+            widened
+        }
+        None => timings
+            .time("measure", || convex_hull(&mesh.vertices))
+            .unwrap_or(hull),
+    };
+    let hull_volume = MassProperties::of(&hull)
+        .map_or(mass.volume, |h| h.volume)
+        .max(mass.volume);
+    let object = ObjectReport {
+        volume: mass.volume,
+        center_of_mass: mass.center_of_mass.coords.into(),
+        principal_axes: mass.principal_axes.map(|a| a.into()),
+        surface_area: mesh.surface_area(),
+        hull_volume,
+        convexity: (mass.volume / hull_volume).clamp(0.0, 1.0),
+        mesh_confidence,
+        parts: 1,
+        convexity_gain: 0.0,
+        points_in,
+        points_used: samples.len(),
+    };
+    cancel.check()?;
+    let descriptor = match &options.descriptor {
+        Some(descriptor_options) => Some(
+            timings
+                .time("descriptor", || describe(&mesh, descriptor_options))
+                .map_err(|_| PlanError::Mesh(ReconstructError::NoSurface))?,
+        ),
+        None => None,
+    };
+    Ok(Analysis {
+        object,
+        mesh,
+        mass,
+        segmentation: None,
+        descriptor,
+        timings,
+    })
+}
+
+/// Steps 4–6 on the cleaned cloud: decimation to n ± 5 % (after meshing and interpolating a
+/// sparse cloud, paper II-B2), the mesh, and its re-closing without long-face spikes; the
+/// samples the mesh was built on, the mesh, and its confidence.
+fn build_mesh(
+    clean: &PointCloud,
+    hull: &TriMesh,
+    options: &AnalyzeOptions,
+    cancel: &Cancel,
+    timings: &mut Timings,
+) -> Result<(PointCloud, TriMesh, Real), PlanError> {
     let hull_area = hull.surface_area();
     let target = options.decimate.target as Real;
     let sparse = (clean.len() as Real) < target * (1.0 - options.decimate.tolerance);
@@ -157,7 +240,7 @@ pub fn analyze_shape(
             min_confidence: 0.0,
             ..options.reconstruct.clone()
         };
-        let rough = timings.time("mesh", || reconstruct(&clean, &rough_options))?;
+        let rough = timings.time("mesh", || reconstruct(clean, &rough_options))?;
         cancel.check()?;
         let dense = timings.time("interpolate", || {
             interpolate(&rough.mesh, &options.interpolate)
@@ -170,9 +253,7 @@ pub fn analyze_shape(
             decimate(&dense, hull_area, &options.decimate)
         })
     } else {
-        timings.time("decimate", || {
-            decimate(&clean, hull_area, &options.decimate)
-        })
+        timings.time("decimate", || decimate(clean, hull_area, &options.decimate))
     };
     cancel.check()?;
 
@@ -208,52 +289,5 @@ pub fn analyze_shape(
             )
         });
     }
-    cancel.check()?;
-
-    let mass = timings.time("measure", || MassProperties::of(&mesh));
-    let mass = mass.ok_or(PlanError::Mesh(ReconstructError::NoSurface))?;
-    // Paper II-D: the hull of the cloud, every cleaned point rather than the decimated ones,
-    // so that extremities the decimation thinned still count, widened by the samples' tangent
-    // planes where the cloud has normals (the hull of samples cuts off every corner and cap
-    // between them); but in a noisy cloud the extreme points are the noise, and the mesh's
-    // own hull is the better measure.
-    let hull = match noisy {
-        true => timings
-            .time("measure", || convex_hull(&mesh.vertices))
-            .unwrap_or(hull),
-        false => timings.time("hull", || normal_hull(&clean, &hull, &options.hull)),
-    };
-    let hull_volume = MassProperties::of(&hull)
-        .map_or(mass.volume, |h| h.volume)
-        .max(mass.volume);
-    let object = ObjectReport {
-        volume: mass.volume,
-        center_of_mass: mass.center_of_mass.coords.into(),
-        principal_axes: mass.principal_axes.map(|a| a.into()),
-        surface_area: mesh.surface_area(),
-        hull_volume,
-        convexity: (mass.volume / hull_volume).clamp(0.0, 1.0),
-        mesh_confidence,
-        parts: 1,
-        convexity_gain: 0.0,
-        points_in,
-        points_used: samples.len(),
-    };
-    cancel.check()?;
-    let descriptor = match &options.descriptor {
-        Some(descriptor_options) => Some(
-            timings
-                .time("descriptor", || describe(&mesh, descriptor_options))
-                .map_err(|_| PlanError::Mesh(ReconstructError::NoSurface))?,
-        ),
-        None => None,
-    };
-    Ok(Analysis {
-        object,
-        mesh,
-        mass,
-        segmentation: None,
-        descriptor,
-        timings,
-    })
+    Ok((samples, mesh, mesh_confidence))
 }

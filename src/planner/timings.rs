@@ -4,7 +4,9 @@ use std::time::Instant;
 
 use serde::ser::{Serialize, SerializeMap, Serializer};
 
-/// Milliseconds per stage in the order they ran, serialised as a JSON object with `total`.
+/// Milliseconds per stage in the order they ran, serialised as a JSON object with `total`,
+/// their sum. Stages that run side by side (the widened hull beside the mesh) each count
+/// their own time, so `total` is the work done, which can exceed the wall-clock time.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Timings {
     stages: Vec<(&'static str, f64)>,
@@ -17,12 +19,17 @@ impl Timings {
         let _span = tracing::debug_span!("stage", name).entered();
         let started = Instant::now();
         let result = stage();
-        let ms = started.elapsed().as_secs_f64() * 1e3;
+        self.add(name, started.elapsed().as_secs_f64() * 1e3);
+        result
+    }
+
+    /// Adds `ms` under `name` (to an earlier entry of that name): a stage timed by the
+    /// caller, such as one run beside another.
+    pub fn add(&mut self, name: &'static str, ms: f64) {
         match self.stages.iter_mut().find(|(n, _)| *n == name) {
             Some((_, total)) => *total += ms,
             None => self.stages.push((name, ms)),
         }
-        result
     }
 
     /// The stages and their milliseconds.
@@ -38,10 +45,7 @@ impl Timings {
     /// Appends the stages of `other`.
     pub fn extend(&mut self, other: &Timings) {
         for &(name, ms) in &other.stages {
-            match self.stages.iter_mut().find(|(n, _)| *n == name) {
-                Some((_, total)) => *total += ms,
-                None => self.stages.push((name, ms)),
-            }
+            self.add(name, ms);
         }
     }
 }
