@@ -601,7 +601,7 @@ components:
           type: number
           exclusiveMinimum: 0
         hull_volume:
-          description: m³, of the convex hull.
+          description: m³, of the object's convex hull — the cleaned cloud's hull, widened by the samples' tangent planes when the cloud has normals (the hull of samples cuts off every corner and cap between them); the mesh's hull for a noisy cloud.
           type: number
           exclusiveMinimum: 0
         convexity:
