@@ -166,7 +166,8 @@ pub fn analyze_shape(
         },
         || {
             let mut mesh_timings = Timings::default();
-            let built = build_mesh(&clean, &hull, options, cancel, &mut mesh_timings);
+            let area = hull.surface_area();
+            let built = build_mesh(&clean, area, options, cancel, &mut mesh_timings);
             (built, mesh_timings)
         },
     );
@@ -221,17 +222,17 @@ pub fn analyze_shape(
     })
 }
 
-/// Steps 4–6 on the cleaned cloud: decimation to n ± 5 % (after meshing and interpolating a
-/// sparse cloud, paper II-B2), the mesh, and its re-closing without long-face spikes; the
-/// samples the mesh was built on, the mesh, and its confidence.
+/// Steps 4–6 on the cleaned cloud: decimation to n ± 5 % with eq. (1) on `hull_area`, the
+/// area of the cloud's hull (after meshing and interpolating a sparse cloud, paper II-B2),
+/// the mesh, and its re-closing without long-face spikes; the samples the mesh was built on,
+/// the mesh, and its confidence.
 fn build_mesh(
     clean: &PointCloud,
-    hull: &TriMesh,
+    hull_area: Real,
     options: &AnalyzeOptions,
     cancel: &Cancel,
     timings: &mut Timings,
 ) -> Result<(PointCloud, TriMesh, Real), PlanError> {
-    let hull_area = hull.surface_area();
     let target = options.decimate.target as Real;
     let sparse = (clean.len() as Real) < target * (1.0 - options.decimate.tolerance);
     let samples = if sparse {
