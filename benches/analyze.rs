@@ -1,7 +1,8 @@
 //! Issue 2's benchmarks: `analyze` of a 10,000-point cloud end to end (≤ 100 ms median; the
 //! paper needed about 4.3 s for these stages), and meshing 2,000 points (≤ 30 ms), with the
 //! Delaunay tetrahedralization alone and the convex hull of 10,000 points (with parry's, which
-//! ours replaced, beside it); and issue 5's whole grasp for 10,000-point clouds.
+//! ours replaced, beside it, and the widening by the normals); and issue 5's whole grasp for
+//! 10,000-point clouds.
 //! Run with `cargo bench --bench analyze`.
 //!
 //! The clouds are drawn uniformly from the dev duck's and the dev mug's true meshes
@@ -13,7 +14,9 @@ mod common;
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use graspd::geometry::{Delaunay3, PointCloud, convex_hull, surface_sample};
+use graspd::geometry::{
+    Delaunay3, NormalHullOptions, PointCloud, convex_hull, normal_hull, surface_sample,
+};
 use graspd::planner::{AnalyzeOptions, Cancel, PlanOptions, analyze, plan};
 use graspd::reconstruct::{ReconstructOptions, reconstruct};
 
@@ -34,6 +37,11 @@ fn benches(c: &mut Criterion) {
             .collect();
         group.bench_function(format!("parry hull {id}, 10000 points"), |b| {
             b.iter(|| parry3d_f64::transformation::try_convex_hull(black_box(&parry_points)))
+        });
+        // The widening by the samples' tangent planes, on top of the plain hull.
+        let plain = convex_hull(dense.points()).expect("a solid");
+        group.bench_function(format!("widened hull {id}, 10000 points"), |b| {
+            b.iter(|| normal_hull(black_box(&dense), &plain, &NormalHullOptions::default()))
         });
         group.bench_function(format!("analyze {id}, 10000 points"), |b| {
             b.iter(|| {

@@ -3,8 +3,6 @@
 
 mod common;
 
-use std::time::Instant;
-
 use graspd::geometry::{
     MassProperties, NormalHullOptions, Point, Vector, convex_hull, normal_hull, surface_sample,
 };
@@ -292,14 +290,11 @@ fn dense_clouds_have_the_true_hull() {
 }
 
 #[test]
-fn the_normal_aided_hull_of_ten_thousand_points_is_timed_against_the_plain_one() {
-    // The cost at the size `analyze` is given at most (`max_points`), on dev meshes from the
-    // coarse shapes made of convex pieces to the finely tessellated smooth ones (the most hull
-    // vertices); the best of 5 runs each, printed with --nocapture. Only the accuracy is held:
-    // the machine is shared.
-    eprintln!(
-        "10,000 points: id, hull vertices, plain ms, hull error, normal-aided extra ms, hull error"
-    );
+fn the_widened_hull_of_ten_thousand_points_comes_closer_to_the_truth() {
+    // At the size `analyze` is given at most (`max_points`), on dev meshes from the coarse
+    // shapes made of convex pieces to the finely tessellated smooth ones (the most hull
+    // vertices). Its cost is measured by `cargo bench --bench analyze -- hull`.
+    eprintln!("10,000 points: id, hull vertices, plain hull error, widened hull error");
     for id in [
         "bunny",
         "teddy",
@@ -311,25 +306,19 @@ fn the_normal_aided_hull_of_ten_thousand_points_is_timed_against_the_plain_one()
         let truth = common::object(id)["convex_hull_volume"].as_f64().unwrap();
         let cloud = surface_sample(&common::true_mesh(id), 10_000, 1).unwrap();
         let error = |mesh| MassProperties::of(mesh).unwrap().volume / truth - 1.0;
-        let (mut plain_ms, mut extra_ms) = (f64::INFINITY, f64::INFINITY);
-        let (mut plain, mut aided) = (None, None);
-        for _ in 0..5 {
-            let start = Instant::now();
-            let hull = convex_hull(cloud.points()).unwrap();
-            plain_ms = plain_ms.min(start.elapsed().as_secs_f64() * 1e3);
-            let start = Instant::now();
-            let widened = normal_hull(&cloud, &hull, &NormalHullOptions::default());
-            extra_ms = extra_ms.min(start.elapsed().as_secs_f64() * 1e3);
-            (plain, aided) = (Some(hull), Some(widened));
-        }
-        let (plain, aided) = (plain.unwrap(), aided.unwrap());
+        let plain = convex_hull(cloud.points()).unwrap();
+        let widened = normal_hull(&cloud, &plain, &NormalHullOptions::default());
         eprintln!(
-            "{id:12} {:5} {plain_ms:6.2} {:+.4} {extra_ms:6.2} {:+.4}",
+            "{id:12} {:5} {:+.4} {:+.4}",
             plain.vertices.len(),
             error(&plain),
-            error(&aided)
+            error(&widened)
         );
-        assert!(error(&aided).abs() <= 0.005, "{id}: {:+.4}", error(&aided));
-        assert!(error(&aided).abs() <= error(&plain).abs(), "{id}");
+        assert!(
+            error(&widened).abs() <= 0.005,
+            "{id}: {:+.4}",
+            error(&widened)
+        );
+        assert!(error(&widened).abs() <= error(&plain).abs(), "{id}");
     }
 }
