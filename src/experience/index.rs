@@ -12,8 +12,9 @@
 //! split, one coordinate each), so the tree is over a key of [`KEY`] coordinates of the
 //! descriptor: the first 17 invariants (orders 0 to 6, and F₇₁) but F₁₁ (which the
 //! centring makes 0), the low orders where the shape's energy is (8 coordinates prune too
-//! little, measured: 1.8 ms against 0.85 ms for 16 at 100,000 entries). Distance in the key is a lower bound of the full distance, so the
-//! entries within a radius in the key include every entry within it in full. A lookup first
+//! little, measured: 1.8 ms against 0.85 ms for 16 at 100,000 entries). Distance in the key
+//! is a lower bound of the full distance, so the entries within a radius in the key include
+//! every entry within it in full. A lookup first
 //! takes the k nearest in the key: their full distances bound the k-th nearest full distance,
 //! so the radius shrinks to that bound (or the threshold); then every entry within the radius
 //! in the key is measured in full. The lookup is exact.

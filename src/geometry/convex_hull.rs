@@ -390,6 +390,7 @@ fn edge(face: &Face, i: usize) -> (u32, u32) {
 
 #[cfg(test)]
 mod tests {
+    use super::super::delaunay3::tests::random_points;
     use super::*;
     use crate::geometry::MassProperties;
     use rand::{Rng, SeedableRng};
@@ -423,13 +424,6 @@ mod tests {
             }
         }
         assert!(MassProperties::of(hull).unwrap().volume > 0.0);
-    }
-
-    fn random_points(n: usize, seed: u64) -> Vec<Point> {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        (0..n)
-            .map(|_| Point::new(rng.random(), rng.random(), rng.random()))
-            .collect()
     }
 
     #[test]

@@ -422,11 +422,12 @@ impl Builder {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
 
-    fn random_points(n: usize, seed: u64) -> Vec<Point> {
+    /// `n` points uniform in the unit cube (a fixture of the geometry tests).
+    pub(in crate::geometry) fn random_points(n: usize, seed: u64) -> Vec<Point> {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
         (0..n)
             .map(|_| Point::new(rng.random(), rng.random(), rng.random()))

@@ -158,7 +158,7 @@ pub fn analyze_shape(
     // the other core while the mesh is built.
     let (widened, built) = rayon::join(
         || {
-            (!noisy).then(|| {
+            (!noisy && clean.normals().is_some()).then(|| {
                 let started = Instant::now();
                 let widened = normal_hull(&clean, &hull, &options.hull);
                 (widened, started.elapsed().as_secs_f64() * 1e3)
@@ -178,14 +178,15 @@ pub fn analyze_shape(
 
     let mass = timings.time("measure", || MassProperties::of(&mesh));
     let mass = mass.ok_or(PlanError::Mesh(ReconstructError::NoSurface))?;
-    let hull = match widened {
-        Some((widened, ms)) => {
+    let hull = match (noisy, widened) {
+        (true, _) => timings
+            .time("measure", || convex_hull(&mesh.vertices))
+            .unwrap_or(hull),
+        (false, Some((widened, ms))) => {
             timings.add("hull", ms);
             widened
         }
-        None => timings
-            .time("measure", || convex_hull(&mesh.vertices))
-            .unwrap_or(hull),
+        (false, None) => hull,
     };
     let hull_volume = MassProperties::of(&hull)
         .map_or(mass.volume, |h| h.volume)
