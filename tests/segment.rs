@@ -11,7 +11,7 @@ use graspd::geometry::{MassProperties, Point, PointCloud, Real, TriMesh, Vector,
 use graspd::reconstruct::{ReconstructOptions, reconstruct};
 use graspd::segment::{SegmentOptions, Segmentation, segment};
 use nalgebra::{Rotation3, Unit};
-use solids::{Solid, compound_solids, convex_solids};
+use solids::{compound_solids, convex_solids};
 
 fn mesh_of(cloud: &PointCloud) -> TriMesh {
     reconstruct(cloud, &ReconstructOptions::default())
@@ -59,7 +59,10 @@ fn figures(name: &str, expected: &str, mesh: &TriMesh) -> (Segmentation, Figures
         f.volume_error,
         100.0 * f.hull_reduction,
         s.convexity_gain,
-        s.scale.map_or("-".to_string(), |x| format!("{x:.2}")),
+        s.chosen.map_or("-".to_string(), |t| format!(
+            "{:.2} of the {:?} core",
+            t.scale, t.core
+        )),
     );
     // Every face is in exactly one part.
     let mut owner = vec![u32::MAX; mesh.faces.len()];
@@ -83,7 +86,7 @@ fn figures(name: &str, expected: &str, mesh: &TriMesh) -> (Segmentation, Figures
 #[test]
 fn compound_solids_split_into_the_expected_parts_closed_and_adding_up() {
     let mut failures = Vec::new();
-    for solid in compound_solids().iter().filter(|s| s.name != "table") {
+    for solid in compound_solids() {
         let mesh = mesh_of(&solid.cloud(3000, 7));
         let (_, f) = figures(solid.name, &solid.expected_parts.to_string(), &mesh);
         if f.parts.abs_diff(solid.expected_parts) > 1 {
@@ -109,22 +112,6 @@ fn compound_solids_split_into_the_expected_parts_closed_and_adding_up() {
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
-}
-
-/// Known limitation (issue 3): the table is left whole. Its centre of mass is in the air under
-/// the top; mirrored about a point inside the top, the core is only the middle of the top, and
-/// the core hull scaled by 2 does not reach the legs, so the top's rim keeps the legs
-/// connected and no cut beats the object's own hull.
-#[test]
-#[ignore = "known limitation: the table with four legs is not split (see the doc comment)"]
-fn table_with_four_legs_splits_into_top_and_legs() {
-    let solid = compound_solids()
-        .into_iter()
-        .find(|s| s.name == "table")
-        .unwrap();
-    let mesh = mesh_of(&solid.cloud(3000, 7));
-    let (_, f) = figures(solid.name, "5", &mesh);
-    assert!(f.parts.abs_diff(5) <= 1 && f.hull_reduction >= 0.2 && f.all_closed);
 }
 
 #[test]
@@ -173,8 +160,8 @@ fn dev_complex_objects_split_into_closed_parts_that_add_up() {
             assert!(s.convexity_gain > 0.0, "{id}");
         }
     }
-    // The level reached: 10 of the 17 complex dev objects (see the figures printed above).
-    assert!(split >= 10, "only {split} complex dev objects were split");
+    // The level reached: 14 of the 17 complex dev objects (see the figures printed above).
+    assert!(split >= 14, "only {split} complex dev objects were split");
 }
 
 fn transformed(
@@ -204,11 +191,7 @@ fn fractions(s: &Segmentation) -> Vec<Real> {
 fn rotated_and_scaled_copies_segment_the_same() {
     let rotation =
         Rotation3::from_axis_angle(&Unit::new_normalize(Vector::new(0.3, -0.5, 0.8)), 1.1);
-    let solids: Vec<Solid> = compound_solids()
-        .into_iter()
-        .filter(|s| s.name != "table")
-        .collect();
-    for solid in &solids {
+    for solid in &compound_solids() {
         let cloud = solid.cloud(3000, 7);
         let (_, base) = segmented(&mesh_of(&cloud));
         for scale in [1e-3, 1e3] {
@@ -235,7 +218,7 @@ fn rotated_and_scaled_copies_segment_the_same() {
         }
     }
     // The same mesh moved rigidly and scaled gives the same face labels, up to renaming.
-    for id in ["duck", "teddy", "random_352"] {
+    for id in ["duck", "teddy", "random_352", "bunny", "servo_horn"] {
         let mesh = common::true_mesh(id);
         let (_, base) = segmented(&mesh);
         for scale in [1e-3, 1e3] {

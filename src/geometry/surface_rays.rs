@@ -127,6 +127,26 @@ impl SurfaceRays {
             .copied()
     }
 
+    /// Whether the surface crosses the open segment from `origin` to `target` (short of the
+    /// target by the tolerance, so that a target on the surface does not block itself).
+    pub fn blocked(&self, origin: &Point, target: &Point) -> bool {
+        let span = target - origin;
+        let d = span.norm();
+        if d <= self.t_eps {
+            return false;
+        }
+        let dir = span / d;
+        let reach = d - self.t_eps.max(1e-9 * d);
+        let ray = Ray::new(to_parry(origin), PVector::new(dir.x, dir.y, dir.z));
+        self.parry
+            .bvh()
+            .leaves(|node| node.cast_ray(&ray, reach) < reach)
+            .any(|leaf| {
+                self.intersect(leaf as usize, origin, &dir)
+                    .is_some_and(|t| t < reach)
+            })
+    }
+
     /// Whether `p` lies inside the closed surface: the majority of three parity tests along
     /// fixed, non-axis-aligned directions (one ray through an edge can miscount; three
     /// rarely all do).

@@ -1,4 +1,4 @@
-//! The convex hull of the core and the test "inside the hull scaled by s".
+//! The convex hull of the core and the scale at which it holds a point.
 
 use crate::geometry::{HullError, MassProperties, Point, Real, TriMesh, Vector, convex_hull};
 
@@ -14,6 +14,9 @@ pub struct CoreHull {
     /// One plane per hull face: outward unit normal n and offset h = n · (p − center) > 0 of
     /// the face plane from the centre.
     planes: Vec<(Vector, Real)>,
+    /// How far outside a face plane a point may be and still count as on it: 1e-9 of the
+    /// largest offset.
+    tolerance: Real,
 }
 
 impl CoreHull {
@@ -23,7 +26,7 @@ impl CoreHull {
         let center = MassProperties::of(&mesh)
             .map(|m| m.center_of_mass)
             .ok_or(HullError::Flat)?;
-        let planes = (0..mesh.faces.len())
+        let planes: Vec<(Vector, Real)> = (0..mesh.faces.len())
             .filter_map(|f| {
                 let n = mesh.face_normal_scaled(f);
                 let len = n.norm();
@@ -33,17 +36,44 @@ impl CoreHull {
                 })
             })
             .collect();
+        let tolerance = 1e-9 * planes.iter().map(|(_, h)| *h).fold(0.0, Real::max);
         Ok(Self {
             mesh,
             center,
             planes,
+            tolerance,
         })
     }
 
-    /// Whether `p` is inside the hull scaled by `scale` about [`center`](Self::center): the hull
-    /// is convex, so inside means behind every scaled face plane, n · (p − center) ≤ s·h.
-    pub fn contains(&self, p: &Point, scale: Real) -> bool {
+    /// The least scale at which the hull, scaled about [`center`](Self::center), holds `p`:
+    /// the hull is convex, so p is inside at scale s when it is behind every scaled face plane,
+    /// n · (p − center) ≤ s·h, and the least such s is the largest n · (p − center) / h. A
+    /// point on a face plane (the centroid of a mesh face that lies in a hull face) reaches 1,
+    /// whichever way it was rounded. Cut trials compare this with their scale, so the planes
+    /// are visited once per point, not once per trial.
+    pub fn reach(&self, p: &Point) -> Real {
         let q = p - self.center;
-        self.planes.iter().all(|(n, h)| n.dot(&q) <= scale * h)
+        self.planes
+            .iter()
+            .map(|(n, h)| (n.dot(&q) - self.tolerance) / h)
+            .fold(Real::NEG_INFINITY, Real::max)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::close_part::tests::cube;
+    use super::*;
+
+    #[test]
+    fn a_point_twice_as_far_as_a_face_needs_the_hull_doubled() {
+        let hull = CoreHull::new(&cube().vertices).unwrap();
+        assert!((hull.center - Point::new(0.5, 0.5, 0.5)).norm() < 1e-12);
+        let reach = |x, y, z| hull.reach(&Point::new(x, y, z));
+        assert!((reach(1.5, 0.5, 0.5) - 2.0).abs() < 1e-8);
+        assert!((reach(0.5, -0.25, 0.5) - 1.5).abs() < 1e-8);
+        // On a face: inside at scale 1, however it rounds; the centre is inside at any scale.
+        assert!(reach(1.0, 0.3, 0.7) <= 1.0);
+        assert!(reach(0.5, 0.5, 0.5) <= 0.0);
     }
 }

@@ -1,7 +1,7 @@
 //! One cut trial (paper III-3): the faces inside the scaled core hull form the core part, the
 //! connected components of the faces outside it form the other parts.
 
-use super::{CoreHull, FaceAdjacency};
+use super::FaceAdjacency;
 use crate::geometry::{MassProperties, Point, Real, TriMesh, convex_hull};
 
 /// A labelling of the object's faces into parts.
@@ -18,15 +18,14 @@ pub struct Cut {
     pub hull_volume_sum: Real,
 }
 
-/// Cuts `mesh` with `core` scaled by `scale`.
+/// Cuts `mesh` with a core hull scaled by `scale`; `reach[f]` is the scale at which that hull
+/// holds face f's centroid ([`CoreHull::reach`](super::CoreHull::reach)).
 ///
 /// A face goes to the core part when its centroid is inside the scaled hull; the remaining
 /// faces are split into connected components over `adjacency` (the connectivity filter).
-pub fn cut(mesh: &TriMesh, adjacency: &FaceAdjacency, core: &CoreHull, scale: Real) -> Cut {
+pub fn cut(mesh: &TriMesh, adjacency: &FaceAdjacency, reach: &[Real], scale: Real) -> Cut {
     let n = mesh.faces.len();
-    let inside: Vec<bool> = (0..n)
-        .map(|f| core.contains(&mesh.face_center(f), scale))
-        .collect();
+    let inside: Vec<bool> = reach.iter().map(|&r| r <= scale).collect();
     const UNSET: u32 = u32::MAX;
     let mut part_of_face = vec![UNSET; n];
     let mut parts = 0u32;

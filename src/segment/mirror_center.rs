@@ -3,7 +3,8 @@
 
 use crate::geometry::{Point, Real, SurfaceRays, TriMesh};
 
-/// The point about which the vertices of the closed, outward `mesh` are mirrored (eq. (6)).
+/// The point about which the vertices of the closed, outward `mesh` (prepared for rays as
+/// `surface`) are mirrored (eq. (6)).
 ///
 /// The paper mirrors about the centre of mass c(O). Mirroring about a point reveals the surface
 /// *seen* from that point, which is what makes the core: from inside the main body one sees
@@ -13,10 +14,7 @@ use crate::geometry::{Point, Real, SurfaceRays, TriMesh};
 /// the solid: to the middle of its thickness under the surface point q nearest c(O), i.e.
 /// half-way from q to where the ray from c(O) through q leaves the solid.
 /// When c(O) is inside the solid (the common case) it is returned unchanged.
-pub fn mirror_center(mesh: &TriMesh, center_of_mass: &Point) -> Point {
-    let Ok(surface) = SurfaceRays::new(mesh) else {
-        return *center_of_mass;
-    };
+pub fn mirror_center(mesh: &TriMesh, surface: &SurfaceRays, center_of_mass: &Point) -> Point {
     let mut scratch = Vec::new();
     if surface.contains(center_of_mass, &mut scratch) {
         return *center_of_mass;
@@ -53,10 +51,11 @@ mod tests {
     #[test]
     fn a_centre_inside_stays_and_one_outside_moves_into_the_solid() {
         let cube = cube();
+        let surface = SurfaceRays::new(&cube).unwrap();
         let inside = Point::new(0.3, 0.6, 0.5);
-        assert_eq!(mirror_center(&cube, &inside), inside);
+        assert_eq!(mirror_center(&cube, &surface, &inside), inside);
         // Below the bottom face: to the middle of the thickness above its nearest point.
-        let moved = mirror_center(&cube, &Point::new(0.3, 0.6, -0.2));
+        let moved = mirror_center(&cube, &surface, &Point::new(0.3, 0.6, -0.2));
         assert!((moved - Point::new(0.3, 0.6, 0.5)).norm() < 1e-6, "{moved}");
     }
 
@@ -64,7 +63,9 @@ mod tests {
     fn beyond_a_corner_the_ray_does_not_depend_on_which_face_holds_it() {
         // The nearest point is the corner (0, 0, 0), shared by six faces: the ray runs from
         // c(O) through it to the opposite corner, and the centre is the cube's.
-        let moved = mirror_center(&cube(), &Point::new(-0.2, -0.2, -0.2));
+        let cube = cube();
+        let surface = SurfaceRays::new(&cube).unwrap();
+        let moved = mirror_center(&cube, &surface, &Point::new(-0.2, -0.2, -0.2));
         assert!((moved - Point::new(0.5, 0.5, 0.5)).norm() < 1e-6, "{moved}");
     }
 }

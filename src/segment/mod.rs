@@ -1,6 +1,7 @@
 //! Segmentation of complex objects into simpler, independently graspable parts (paper
-//! section III, `SPEC.md` step 9): core extraction by spherical mirroring (eqs. (6)–(7)), cut
-//! trials over scaled core hulls, refinement of non-graspable parts, and closing every part.
+//! section III, `SPEC.md` step 9): core extraction by spherical mirroring (eqs. (6)–(7)) and,
+//! for the flat slabs it under-reports, by the view from the centre; cut trials over scaled
+//! core hulls; refinement of non-graspable parts; and closing every part.
 
 mod close_part;
 mod core;
@@ -11,6 +12,7 @@ mod face_adjacency;
 mod mirror_center;
 mod options;
 mod refine;
+mod seen;
 mod segment_object;
 mod segmentation;
 mod spherical_mirroring;
@@ -24,7 +26,8 @@ pub use cut::{Cut, cut};
 pub use face_adjacency::FaceAdjacency;
 pub use mirror_center::mirror_center;
 pub use options::SegmentOptions;
+pub use seen::seen_vertices;
 pub use segment_object::segment;
-pub use segmentation::{Part, Segmentation};
+pub use segmentation::{Core, Part, Segmentation, Trial};
 pub use spherical_mirroring::spherical_mirroring;
 pub use split_pinched_vertices::split_pinched_vertices;

@@ -5,23 +5,26 @@ use rayon::prelude::*;
 
 use super::refine::refine;
 use super::{
-    CoreHull, Cut, FaceAdjacency, Part, SegmentOptions, Segmentation, close_part, core_vertices,
-    curvature, cut, mirror_center,
+    Core, CoreHull, Cut, FaceAdjacency, Part, SegmentOptions, Segmentation, Trial, close_part,
+    core_vertices, curvature, cut, mirror_center, seen_vertices,
 };
-use crate::geometry::{MassProperties, Point, Real, TriMesh, convex_hull};
+use crate::geometry::{MassProperties, Point, Real, SurfaceRays, TriMesh, convex_hull};
 
 /// Splits the closed, outward `mesh` (with mass properties `mass`) into graspable parts.
 ///
 /// `convexity` is the object's, as reported (its volume over the hull of the measured cloud),
 /// so that the object is segmented exactly when it was called complex; objects whose
-/// convexity is at least `options.complexity_threshold` come back whole, as one part. Otherwise: the core is extracted by spherical mirroring (eqs. (6)–(7)) about the
-/// centre of mass, or about a point inside the solid when that is outside (see
-/// [`mirror_center`]); its hull is scaled by each of the trial scales about the hull's centroid and
-/// the mesh cut at each (in parallel); the cut with the least sum of part hull volumes is kept,
-/// refined (small or flat parts merged into their neighbours) and every part closed. When no
-/// trial's hull sum (or, after refinement, the parts' hull sum) is below the object's hull
-/// volume, the object is left whole.
-/// Degenerate cases (a core spanning no volume) also leave the object whole.
+/// convexity is at least `options.complexity_threshold` come back whole, as one part.
+///
+/// Otherwise the centre of mass, or a point inside the solid when that is outside (see
+/// [`mirror_center`]), gives two cores: the paper's, by spherical mirroring (eqs. (6)–(7)),
+/// and the vertices seen from that point (see [`seen_vertices`]: mirroring under-reports a
+/// flat slab such as a table's top). Each core's hull is scaled by each of the trial scales
+/// about the hull's centroid and the mesh cut at each (in parallel); the cut with the least
+/// sum of part hull volumes, over both cores and all scales, is kept, refined (small or flat
+/// parts merged into their neighbours) and every part closed. When no trial's hull sum (or,
+/// after refinement, the parts' hull sum) is below the object's hull volume, the object is
+/// left whole. Degenerate cases (cores spanning no volume) also leave the object whole.
 pub fn segment(
     mesh: &TriMesh,
     mass: &MassProperties,
@@ -33,7 +36,7 @@ pub fn segment(
         Segmentation {
             parts: vec![make_part(mesh, faces)],
             part_of_face: vec![0; mesh.faces.len()],
-            scale: None,
+            chosen: None,
             trials: Vec::new(),
             convexity,
             convexity_gain: 0.0,
@@ -44,37 +47,59 @@ pub fn segment(
     }
     // Cuts are judged against the hull of the mesh's own vertices, as the parts' hulls are.
     let object_hull = hull_volume(&mesh.vertices);
-    let center = mirror_center(mesh, &mass.center_of_mass);
-    let Ok(core) = core_vertices(&mesh.vertices, &center) else {
+    let Ok(surface) = SurfaceRays::new(mesh) else {
         return whole();
     };
-    let core_points: Vec<Point> = core.iter().map(|&v| mesh.vertices[v as usize]).collect();
-    let Ok(core_hull) = CoreHull::new(&core_points) else {
-        return whole();
-    };
+    let center = mirror_center(mesh, &surface, &mass.center_of_mass);
+    let mirrored = core_vertices(&mesh.vertices, &center).unwrap_or_default();
+    let seen = seen_vertices(&surface, &mesh.vertices, &center);
+    // Each core as the scale at which its hull holds each face's centroid.
+    let cores: Vec<(Core, Vec<Real>)> = [(Core::Mirrored, mirrored), (Core::Seen, seen)]
+        .into_iter()
+        .filter_map(|(core, vertices)| {
+            let points: Vec<Point> = vertices
+                .iter()
+                .map(|&v| mesh.vertices[v as usize])
+                .collect();
+            let hull = CoreHull::new(&points).ok()?;
+            let reach = (0..mesh.faces.len())
+                .into_par_iter()
+                .map(|f| hull.reach(&mesh.face_center(f)))
+                .collect();
+            Some((core, reach))
+        })
+        .collect();
     let adjacency = FaceAdjacency::new(mesh);
     // paper III-3: the trials are independent.
-    let trials: Vec<Cut> = options
-        .trial_scales()
-        .par_iter()
-        .map(|&s| cut(mesh, &adjacency, &core_hull, s))
-        .collect();
-    let Some(best) = trials
+    let scales = options.trial_scales();
+    let jobs: Vec<(Core, &[Real], Real)> = cores
         .iter()
-        .min_by(|a, b| a.hull_volume_sum.total_cmp(&b.hull_volume_sum))
+        .flat_map(|(core, reach)| scales.iter().map(move |&s| (*core, reach.as_slice(), s)))
+        .collect();
+    let cuts: Vec<Cut> = jobs
+        .par_iter()
+        .map(|&(_, reach, s)| cut(mesh, &adjacency, reach, s))
+        .collect();
+    let trials: Vec<Trial> = jobs
+        .iter()
+        .zip(&cuts)
+        .map(|(&(core, _, scale), c)| Trial {
+            core,
+            scale,
+            hull_volume_sum: c.hull_volume_sum,
+        })
+        .collect();
+    let Some((best, chosen)) = cuts
+        .iter()
+        .zip(&trials)
+        .min_by(|a, b| a.1.hull_volume_sum.total_cmp(&b.1.hull_volume_sum))
     else {
         return whole();
     };
     // A cut is kept only when it beats leaving the object whole (whose one hull is the
     // object's hull); otherwise the object stays one part.
     if best.hull_volume_sum >= object_hull {
-        return Segmentation {
-            trials: trials
-                .iter()
-                .map(|c| (c.scale, c.hull_volume_sum))
-                .collect(),
-            ..whole()
-        };
+        return Segmentation { trials, ..whole() };
     }
     let groups = refine(
         mesh,
@@ -100,24 +125,14 @@ pub fn segment(
     // Merging can undo the gain of the cut; a decomposition no simpler than the object is
     // dropped.
     if parts.len() < 2 || hulls >= object_hull {
-        return Segmentation {
-            scale: None,
-            trials: trials
-                .iter()
-                .map(|c| (c.scale, c.hull_volume_sum))
-                .collect(),
-            ..whole()
-        };
+        return Segmentation { trials, ..whole() };
     }
     let convexity_gain = (volume / hulls).clamp(0.0, 1.0) - convexity;
     Segmentation {
         parts,
         part_of_face,
-        scale: Some(best.scale),
-        trials: trials
-            .iter()
-            .map(|c| (c.scale, c.hull_volume_sum))
-            .collect(),
+        chosen: Some(*chosen),
+        trials,
         convexity,
         convexity_gain,
     }

@@ -22,6 +22,27 @@ pub struct Part {
     pub faces: Vec<u32>,
 }
 
+/// Which core a cut trial scaled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Core {
+    /// The vertices whose mirror image is on the hull of all mirror images (eqs. (6)–(7)).
+    Mirrored,
+    /// The vertices seen from the mirroring centre (see
+    /// [`seen_vertices`](super::seen_vertices)).
+    Seen,
+}
+
+/// One cut trial, as reported.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trial {
+    /// The core whose hull was scaled.
+    pub core: Core,
+    /// The scale of the core hull.
+    pub scale: Real,
+    /// Sum over the cut's parts of their hull volumes, m³.
+    pub hull_volume_sum: Real,
+}
+
 /// An object split into parts (one part, the whole object, when it is simple).
 #[derive(Debug, Clone)]
 pub struct Segmentation {
@@ -29,11 +50,11 @@ pub struct Segmentation {
     pub parts: Vec<Part>,
     /// For each face of the object mesh, the index of its part in `parts`.
     pub part_of_face: Vec<u32>,
-    /// The core-hull scale of the chosen cut trial; `None` when the object was not cut
-    /// (simple, or a core that spans no volume).
-    pub scale: Option<Real>,
-    /// Every trial's scale and sum of part hull volumes (m³), in order of scale.
-    pub trials: Vec<(Real, Real)>,
+    /// The chosen cut trial; `None` when the object was not cut (simple, a core that spans
+    /// no volume, or no cut simpler than the whole).
+    pub chosen: Option<Trial>,
+    /// Every trial made, for each core in order of scale.
+    pub trials: Vec<Trial>,
     /// Convexity of the object, as handed to [`segment`](super::segment): volume / hull
     /// volume.
     pub convexity: Real,
