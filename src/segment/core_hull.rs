@@ -11,12 +11,10 @@ pub struct CoreHull {
     /// object's centre of mass because it is always inside the hull (the centre of mass of a
     /// mug or a torus need not be), so scaling by s ≥ 1 only ever grows the hull.
     pub center: Point,
-    /// One plane per hull face: outward unit normal n and offset h = n · (p − center) > 0 of
-    /// the face plane from the centre.
-    planes: Vec<(Vector, Real)>,
-    /// How far outside a face plane a point may be and still count as on it: 1e-9 of the
-    /// largest offset.
-    tolerance: Real,
+    /// One entry per hull face, (n / h, ε / h): n the face's outward unit normal, h = n · (p −
+    /// center) > 0 the offset of its plane from the centre, and ε (1e-9 of the largest
+    /// offset) how far outside a face plane a point may be and still count as on it.
+    gauge: Vec<(Vector, Real)>,
 }
 
 impl CoreHull {
@@ -37,11 +35,14 @@ impl CoreHull {
             })
             .collect();
         let tolerance = 1e-9 * planes.iter().map(|(_, h)| *h).fold(0.0, Real::max);
+        let gauge = planes
+            .iter()
+            .map(|(n, h)| (n / *h, tolerance / h))
+            .collect();
         Ok(Self {
             mesh,
             center,
-            planes,
-            tolerance,
+            gauge,
         })
     }
 
@@ -53,9 +54,9 @@ impl CoreHull {
     /// are visited once per point, not once per trial.
     pub fn reach(&self, p: &Point) -> Real {
         let q = p - self.center;
-        self.planes
+        self.gauge
             .iter()
-            .map(|(n, h)| (n.dot(&q) - self.tolerance) / h)
+            .map(|(m, e)| m.dot(&q) - e)
             .fold(Real::NEG_INFINITY, Real::max)
     }
 }

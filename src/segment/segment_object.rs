@@ -70,29 +70,38 @@ pub fn segment(
         })
         .collect();
     let adjacency = FaceAdjacency::new(mesh);
-    // paper III-3: the trials are independent.
-    let scales = options.trial_scales();
-    let jobs: Vec<(Core, &[Real], Real)> = cores
-        .iter()
-        .flat_map(|(core, reach)| scales.iter().map(move |&s| (*core, reach.as_slice(), s)))
-        .collect();
+    // paper III-3: the trials are independent. The faces inside a core's hull only grow with
+    // the scale, so two scales that hold as many faces make the same cut: it is made once.
+    let mut jobs: Vec<(&[Real], Real)> = Vec::new();
+    let mut trial_jobs: Vec<(Core, Real, usize)> = Vec::new();
+    for (core, reach) in &cores {
+        let mut last = None;
+        for s in options.trial_scales() {
+            let inside = reach.iter().filter(|&&r| r <= s).count();
+            if last != Some(inside) {
+                jobs.push((reach, s));
+                last = Some(inside);
+            }
+            trial_jobs.push((*core, s, jobs.len() - 1));
+        }
+    }
     let cuts: Vec<Cut> = jobs
         .par_iter()
-        .map(|&(_, reach, s)| cut(mesh, &adjacency, reach, s))
+        .map(|&(reach, s)| cut(mesh, &adjacency, reach, s))
         .collect();
-    let trials: Vec<Trial> = jobs
+    let trials: Vec<Trial> = trial_jobs
         .iter()
-        .zip(&cuts)
-        .map(|(&(core, _, scale), c)| Trial {
+        .map(|&(core, scale, job)| Trial {
             core,
             scale,
-            hull_volume_sum: c.hull_volume_sum,
+            hull_volume_sum: cuts[job].hull_volume_sum,
         })
         .collect();
-    let Some((best, chosen)) = cuts
+    let Some((chosen, best)) = trials
         .iter()
-        .zip(&trials)
-        .min_by(|a, b| a.1.hull_volume_sum.total_cmp(&b.1.hull_volume_sum))
+        .zip(&trial_jobs)
+        .min_by(|a, b| a.0.hull_volume_sum.total_cmp(&b.0.hull_volume_sum))
+        .map(|(trial, &(_, _, job))| (trial, &cuts[job]))
     else {
         return whole();
     };
