@@ -8,11 +8,7 @@
 //! lies in an open half-space away from the origin and the full computation
 //! ([`super::wrench_hull`]) must give a negative offset too. It never claims force closure.
 
-use super::wrench_hull::{Wrench, tolerance};
-
-fn dot(a: &Wrench, b: &Wrench) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
+use super::wrench_hull::{Wrench, dot, tolerance};
 
 /// Frank–Wolfe iterations before giving up and leaving the answer to the hull. Few: most
 /// certificates come early, and since the hull search stops early on open sets too

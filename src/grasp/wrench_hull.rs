@@ -155,7 +155,7 @@ thread_local! {
     static WORKSPACE: RefCell<Workspace> = RefCell::new(Workspace::default());
 }
 
-fn dot(a: &Wrench, b: &Wrench) -> f64 {
+pub(super) fn dot(a: &Wrench, b: &Wrench) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
 }
 

@@ -3,14 +3,14 @@
 //! inside and outside in the manner of the Power Crust and Robust Crust.
 //!
 //! The steps, one file each:
-//! 1. [`shield`]: points on a sphere around the cloud, so every sample's Voronoi cell is
+//! 1. `shield.rs`: points on a sphere around the cloud, so every sample's Voronoi cell is
 //!    bounded and the tetrahedra that touch the shield are known to be outside;
-//! 2. [`circumspheres`]: the Voronoi vertices (circumcentres) and their balls;
-//! 3. [`poles`]: each sample's two poles, the farthest Voronoi vertices on either side;
-//! 4. [`labelling`]: inside/outside labels grown greedily from the shield, by how deeply the
+//! 2. `circumspheres.rs`: the Voronoi vertices (circumcentres) and their balls;
+//! 3. `poles.rs`: each sample's two poles, the farthest Voronoi vertices on either side;
+//! 4. `labelling.rs`: inside/outside labels grown greedily from the shield, by how deeply the
 //!    balls of neighbouring tetrahedra intersect (and by the normals, when the cloud has them);
-//! 5. [`manifold`]: relabelling until the inside is one solid whose boundary is a 2-manifold;
-//! 6. [`boundary`]: the faces between inside and outside, oriented outward;
+//! 5. `manifold.rs`: relabelling until the inside is one solid whose boundary is a 2-manifold;
+//! 6. `boundary.rs`: the faces between inside and outside, oriented outward;
 //! 7. [`confidence`]: the fraction of points the mesh represents.
 
 mod boundary;
