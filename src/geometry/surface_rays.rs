@@ -6,7 +6,8 @@
 //! ray meets are walked and each candidate triangle is intersected here (Möller–Trumbore,
 //! `f64`). The same walk answers point-in-solid by crossing parity; parry's projection
 //! answers the nearest surface point. The grasp search, the experience adaptation and the
-//! segmentation's mirroring centre all query a mesh through this.
+//! segmentation (its mirroring centre and the vertices seen from it) all query a mesh
+//! through this.
 
 use parry3d_f64::math::Vector as PVector;
 use parry3d_f64::query::{PointQuery, PointQueryWithLocation, Ray};
