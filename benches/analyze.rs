@@ -15,7 +15,8 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use graspd::geometry::{
-    Delaunay3, NormalHullOptions, PointCloud, convex_hull, normal_hull, surface_sample,
+    Delaunay3, NormalHullOptions, PointCloud, convex_hull, convex_hull_with_sources, normal_hull,
+    surface_sample,
 };
 use graspd::planner::{AnalyzeOptions, Cancel, PlanOptions, analyze, plan};
 use graspd::reconstruct::{ReconstructOptions, reconstruct};
@@ -39,9 +40,16 @@ fn benches(c: &mut Criterion) {
             b.iter(|| parry3d_f64::transformation::try_convex_hull(black_box(&parry_points)))
         });
         // The widening by the samples' tangent planes, on top of the plain hull.
-        let plain = convex_hull(dense.points()).expect("a solid");
+        let (plain, sources) = convex_hull_with_sources(dense.points()).expect("a solid");
         group.bench_function(format!("widened hull {id}, 10000 points"), |b| {
-            b.iter(|| normal_hull(black_box(&dense), &plain, &NormalHullOptions::default()))
+            b.iter(|| {
+                normal_hull(
+                    black_box(&dense),
+                    &plain,
+                    &sources,
+                    &NormalHullOptions::default(),
+                )
+            })
         });
         group.bench_function(format!("analyze {id}, 10000 points"), |b| {
             b.iter(|| {

@@ -4,7 +4,8 @@
 mod common;
 
 use graspd::geometry::{
-    MassProperties, NormalHullOptions, Point, Vector, convex_hull, normal_hull, surface_sample,
+    MassProperties, NormalHullOptions, Point, Vector, convex_hull_with_sources, normal_hull,
+    surface_sample,
 };
 use graspd::planner::{Analysis, AnalyzeOptions, Cancel, analyze};
 use graspd::reconstruct::ReconstructOptions;
@@ -306,8 +307,8 @@ fn the_widened_hull_of_ten_thousand_points_comes_closer_to_the_truth() {
         let truth = common::object(id)["convex_hull_volume"].as_f64().unwrap();
         let cloud = surface_sample(&common::true_mesh(id), 10_000, 1).unwrap();
         let error = |mesh| MassProperties::of(mesh).unwrap().volume / truth - 1.0;
-        let plain = convex_hull(cloud.points()).unwrap();
-        let widened = normal_hull(&cloud, &plain, &NormalHullOptions::default());
+        let (plain, sources) = convex_hull_with_sources(cloud.points()).unwrap();
+        let widened = normal_hull(&cloud, &plain, &sources, &NormalHullOptions::default());
         eprintln!(
             "{id:12} {:5} {:+.4} {:+.4}",
             plain.vertices.len(),

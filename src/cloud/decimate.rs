@@ -6,8 +6,7 @@
 
 use kiddo::SquaredEuclidean;
 
-use super::neighbours::kd_tree;
-use crate::geometry::{PointCloud, Real};
+use crate::geometry::{PointCloud, Real, kd_tree};
 
 /// Parameters of the decimation; the defaults are the paper's.
 #[derive(Debug, Clone, PartialEq)]

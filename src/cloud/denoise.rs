@@ -10,8 +10,7 @@ use std::num::NonZero;
 use kiddo::SquaredEuclidean;
 use rayon::prelude::*;
 
-use super::neighbours::kd_tree;
-use crate::geometry::{PointCloud, Real, TriMesh};
+use crate::geometry::{PointCloud, Real, TriMesh, kd_tree};
 
 /// Parameters of the denoising; the defaults are the paper's.
 #[derive(Debug, Clone, PartialEq)]

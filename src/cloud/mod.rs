@@ -5,7 +5,6 @@
 mod decimate;
 mod denoise;
 mod interpolate;
-mod neighbours;
 mod random_reduction;
 mod smooth;
 

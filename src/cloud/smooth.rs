@@ -13,8 +13,7 @@ use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use nalgebra::{Matrix3, SymmetricEigen};
 use rayon::prelude::*;
 
-use super::neighbours::kd_tree;
-use crate::geometry::{Point, PointCloud, Real, Vector};
+use crate::geometry::{Point, PointCloud, Real, Vector, kd_tree};
 
 /// Parameters of the smoothing.
 #[derive(Debug, Clone, PartialEq)]

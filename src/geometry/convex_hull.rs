@@ -32,6 +32,12 @@ pub enum HullError {
 
 /// The convex hull of `points` as a closed, outward-wound mesh of its extreme points.
 pub fn convex_hull(points: &[Point]) -> Result<TriMesh, HullError> {
+    convex_hull_with_sources(points).map(|(mesh, _)| mesh)
+}
+
+/// [`convex_hull`], with the index in `points` of each hull vertex (where points repeat, one
+/// of them).
+pub fn convex_hull_with_sources(points: &[Point]) -> Result<(TriMesh, Vec<u32>), HullError> {
     if points.len() < 4
         || points
             .iter()
@@ -42,7 +48,7 @@ pub fn convex_hull(points: &[Point]) -> Result<TriMesh, HullError> {
     let simplex = initial_simplex(points).ok_or(HullError::Flat)?;
     let mut hull = Quickhull::new(points, simplex);
     hull.run();
-    let mesh = hull.into_mesh();
+    let (mesh, sources) = hull.into_mesh();
     // A hull too thin to measure (all but exactly flat input) is as good as flat.
     let diagonal = mesh.bounding_box_diagonal();
     let volume: Real = (0..mesh.faces.len())
@@ -55,7 +61,7 @@ pub fn convex_hull(points: &[Point]) -> Result<TriMesh, HullError> {
     if !thick {
         return Err(HullError::Flat);
     }
-    Ok(mesh)
+    Ok((mesh, sources))
 }
 
 /// Whether `p` is strictly above the plane of the triangle `a, b, c`, on the side its normal
@@ -366,20 +372,22 @@ impl<'a> Quickhull<'a> {
         self.created = created;
     }
 
-    fn into_mesh(self) -> TriMesh {
+    /// The live faces as a mesh of the points they use, and the input index of each vertex.
+    fn into_mesh(self) -> (TriMesh, Vec<u32>) {
         let mut index = vec![NONE; self.points.len()];
-        let mut vertices = Vec::new();
+        let mut sources = Vec::new();
         let mut faces = Vec::new();
         for face in self.faces.iter().filter(|f| f.alive) {
             faces.push(face.v.map(|v| {
                 if index[v as usize] == NONE {
-                    index[v as usize] = vertices.len() as u32;
-                    vertices.push(self.points[v as usize]);
+                    index[v as usize] = sources.len() as u32;
+                    sources.push(v);
                 }
                 index[v as usize]
             }));
         }
-        TriMesh::new(vertices, faces)
+        let vertices = sources.iter().map(|&v| self.points[v as usize]).collect();
+        (TriMesh::new(vertices, faces), sources)
     }
 }
 

@@ -6,6 +6,7 @@
 
 mod convex_hull;
 mod delaunay3;
+mod kd_tree;
 mod mass_properties;
 mod normal_hull;
 mod point_cloud;
@@ -13,8 +14,9 @@ mod surface_rays;
 mod surface_sample;
 mod tri_mesh;
 
-pub use convex_hull::{HullError, convex_hull};
+pub use convex_hull::{HullError, convex_hull, convex_hull_with_sources};
 pub use delaunay3::{Delaunay3, DelaunayError, NO_TET, Tet};
+pub use kd_tree::kd_tree;
 pub use mass_properties::{MassProperties, principal_axes};
 pub use normal_hull::{NormalHullOptions, normal_hull};
 pub use point_cloud::{CloudError, PointCloud, bounding_box};

@@ -68,7 +68,7 @@ use std::num::NonZero;
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use rayon::prelude::*;
 
-use super::{Point, PointCloud, Real, TriMesh, Vector, bounding_box, convex_hull};
+use super::{Point, PointCloud, Real, TriMesh, Vector, bounding_box, convex_hull, kd_tree};
 
 /// Parameters of the normal-aided hull.
 #[derive(Debug, Clone, PartialEq)]
@@ -119,10 +119,16 @@ impl Default for NormalHullOptions {
     }
 }
 
-/// The hull of `cloud`'s points widened by their tangent planes; `hull` is
-/// `convex_hull(cloud.points())`, which the caller has already. Without normals, or when no
-/// tangent plane adds anything, the result is `hull` itself.
-pub fn normal_hull(cloud: &PointCloud, hull: &TriMesh, options: &NormalHullOptions) -> TriMesh {
+/// The hull of `cloud`'s points widened by their tangent planes; `hull` and `sources` (the
+/// sample at each hull vertex) are `convex_hull_with_sources(cloud.points())`, which the
+/// caller has already. Without normals, or when no tangent plane adds anything, the result is
+/// `hull` itself.
+pub fn normal_hull(
+    cloud: &PointCloud,
+    hull: &TriMesh,
+    sources: &[u32],
+    options: &NormalHullOptions,
+) -> TriMesh {
     let Some(normals) = cloud.normals() else {
         return hull.clone();
     };
@@ -143,15 +149,21 @@ pub fn normal_hull(cloud: &PointCloud, hull: &TriMesh, options: &NormalHullOptio
         options,
     };
     let star = Star::of(hull);
-    let sample_of = samples_at_vertices(cloud.points(), hull);
-    let entries: Vec<[f64; 3]> = cloud.points().iter().map(|p| [p.x, p.y, p.z]).collect();
-    // Construction only fails on an empty slice, which a PointCloud never is.
-    let tree: ImmutableKdTree<f64, 3> =
-        ImmutableKdTree::new_from_slice(&entries).unwrap_or_default();
-    let locals: Vec<Option<Local>> = sample_of
+    let tree = kd_tree(cloud.points());
+    let locals: Vec<Option<Local>> = sources
         .par_iter()
         .enumerate()
-        .map(|(v, &sample)| Local::at(v, sample?, &samples, &tree, k, &star, &hull.vertices))
+        .map(|(v, &sample)| {
+            Local::at(
+                v,
+                sample as usize,
+                &samples,
+                &tree,
+                k,
+                &star,
+                &hull.vertices,
+            )
+        })
         .collect();
     let found: Vec<Point> = (0..hull.vertices.len())
         .into_par_iter()
@@ -174,24 +186,6 @@ pub fn normal_hull(cloud: &PointCloud, hull: &TriMesh, options: &NormalHullOptio
     // A corner lies on three faces' planes with all their samples: the hull's exact
     // orientation tests keep such coplanar points from breaking it.
     convex_hull(&points).unwrap_or_else(|_| hull.clone())
-}
-
-/// The sample at each hull vertex: the hull's vertices are the input coordinates themselves.
-fn samples_at_vertices(points: &[Point], hull: &TriMesh) -> Vec<Option<usize>> {
-    let bits = |p: &Point| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
-    let index: HashMap<[u64; 3], usize> = hull
-        .vertices
-        .iter()
-        .enumerate()
-        .map(|(v, p)| (bits(p), v))
-        .collect();
-    let mut sample_of = vec![None; hull.vertices.len()];
-    for (i, p) in points.iter().enumerate() {
-        if let Some(&v) = index.get(&bits(p)) {
-            sample_of[v].get_or_insert(i);
-        }
-    }
-    sample_of
 }
 
 /// The samples with their normals, and when a point is in front of a sample's plane.
@@ -476,7 +470,7 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     use super::*;
-    use crate::geometry::{MassProperties, surface_sample};
+    use crate::geometry::{MassProperties, convex_hull_with_sources, surface_sample};
 
     fn volume(mesh: &TriMesh) -> Real {
         MassProperties::of(mesh).map_or(0.0, |m| m.volume)
@@ -484,8 +478,8 @@ mod tests {
 
     /// The plain and the normal-aided hull volumes of `cloud`, relative to `truth`, minus 1.
     fn errors(cloud: &PointCloud, truth: Real) -> (Real, Real) {
-        let hull = convex_hull(cloud.points()).unwrap();
-        let aided = normal_hull(cloud, &hull, &NormalHullOptions::default());
+        let (hull, sources) = convex_hull_with_sources(cloud.points()).unwrap();
+        let aided = normal_hull(cloud, &hull, &sources, &NormalHullOptions::default());
         (volume(&hull) / truth - 1.0, volume(&aided) / truth - 1.0)
     }
 
@@ -681,9 +675,9 @@ mod tests {
     fn without_normals_the_hull_is_the_plain_one() {
         let sampled = surface_sample(&unit_cube(), 500, 2).unwrap();
         let cloud = PointCloud::new(sampled.points().to_vec(), None).unwrap();
-        let hull = convex_hull(cloud.points()).unwrap();
+        let (hull, sources) = convex_hull_with_sources(cloud.points()).unwrap();
         assert_eq!(
-            normal_hull(&cloud, &hull, &NormalHullOptions::default()),
+            normal_hull(&cloud, &hull, &sources, &NormalHullOptions::default()),
             hull
         );
     }

@@ -3,15 +3,14 @@
 use serde::Serialize;
 
 use super::{Cancel, PlanError, Timings};
-use std::time::Instant;
-
 use crate::cloud::{
     DecimateOptions, DenoiseOptions, InterpolateOptions, SmoothOptions, decimate, denoise,
     interpolate, long_face_vertices, random_reduction, smooth,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
-    MassProperties, NormalHullOptions, PointCloud, Real, TriMesh, convex_hull, normal_hull,
+    MassProperties, NormalHullOptions, PointCloud, Real, TriMesh, convex_hull,
+    convex_hull_with_sources, normal_hull,
 };
 use crate::reconstruct::{
     ReconstructError, ReconstructOptions, Reconstruction, confidence, reconstruct,
@@ -147,8 +146,8 @@ pub fn analyze_shape(
         });
     }
     cancel.check()?;
-    let hull = timings
-        .time("hull", || convex_hull(clean.points()))
+    let (hull, sources) = timings
+        .time("hull", || convex_hull_with_sources(clean.points()))
         .map_err(|_| PlanError::Coplanar)?;
     // Paper II-D: the hull of the cloud, every cleaned point rather than the decimated ones,
     // so that extremities the decimation thinned still count, widened by the samples' tangent
@@ -156,13 +155,15 @@ pub fn analyze_shape(
     // between them); but in a noisy cloud the extreme points are the noise, and the mesh's
     // own hull is the better measure. The widening only measures the object, so it runs on
     // the other core while the mesh is built.
-    let (widened, built) = rayon::join(
+    let ((widened, hull_timings), built) = rayon::join(
         || {
-            (!noisy && clean.normals().is_some()).then(|| {
-                let started = Instant::now();
-                let widened = normal_hull(&clean, &hull, &options.hull);
-                (widened, started.elapsed().as_secs_f64() * 1e3)
-            })
+            let mut hull_timings = Timings::default();
+            let widened = (!noisy && clean.normals().is_some()).then(|| {
+                hull_timings.time("hull", || {
+                    normal_hull(&clean, &hull, &sources, &options.hull)
+                })
+            });
+            (widened, hull_timings)
         },
         || {
             let mut mesh_timings = Timings::default();
@@ -172,21 +173,18 @@ pub fn analyze_shape(
         },
     );
     let (built, mesh_timings) = built;
+    timings.extend(&hull_timings);
     timings.extend(&mesh_timings);
     let (samples, mesh, mesh_confidence) = built?;
     cancel.check()?;
 
     let mass = timings.time("measure", || MassProperties::of(&mesh));
     let mass = mass.ok_or(PlanError::Mesh(ReconstructError::NoSurface))?;
-    let hull = match (noisy, widened) {
-        (true, _) => timings
+    let hull = match noisy {
+        true => timings
             .time("measure", || convex_hull(&mesh.vertices))
             .unwrap_or(hull),
-        (false, Some((widened, ms))) => {
-            timings.add("hull", ms);
-            widened
-        }
-        (false, None) => hull,
+        false => widened.unwrap_or(hull),
     };
     let hull_volume = MassProperties::of(&hull)
         .map_or(mass.volume, |h| h.volume)

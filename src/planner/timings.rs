@@ -23,9 +23,8 @@ impl Timings {
         result
     }
 
-    /// Adds `ms` under `name` (to an earlier entry of that name): a stage timed by the
-    /// caller, such as one run beside another.
-    pub fn add(&mut self, name: &'static str, ms: f64) {
+    /// Adds `ms` under `name` (to an earlier entry of that name).
+    fn add(&mut self, name: &'static str, ms: f64) {
         match self.stages.iter_mut().find(|(n, _)| *n == name) {
             Some((_, total)) => *total += ms,
             None => self.stages.push((name, ms)),

@@ -7,8 +7,6 @@ use crate::geometry::{MassProperties, Point, Real, TriMesh, convex_hull};
 /// A labelling of the object's faces into parts.
 #[derive(Debug, Clone)]
 pub struct Cut {
-    /// The scale of the core hull this cut was made at.
-    pub scale: Real,
     /// Part of each face, `0..parts` (part 0 is the core part when any face is inside).
     pub part_of_face: Vec<u32>,
     /// Number of parts.
@@ -58,7 +56,6 @@ pub fn cut(mesh: &TriMesh, adjacency: &FaceAdjacency, reach: &[Real], scale: Rea
         .map(|p| part_hull_volume(mesh, &part_of_face, p))
         .sum();
     Cut {
-        scale,
         part_of_face,
         parts: parts as usize,
         hull_volume_sum,

@@ -1,8 +1,9 @@
-//! The kd-tree over a cloud's points that denoising and decimation search.
+//! The kd-tree over a cloud's points that denoising, smoothing, decimation and the widened
+//! hull search.
 
 use kiddo::ImmutableKdTree;
 
-use crate::geometry::Point;
+use super::Point;
 
 /// A kd-tree over `points`; items are indices into the slice.
 pub fn kd_tree(points: &[Point]) -> ImmutableKdTree<f64, 3> {
