@@ -3,6 +3,8 @@
 
 mod common;
 
+use std::collections::BTreeSet;
+
 use graspd::geometry::{
     MassProperties, NormalHullOptions, Point, Vector, convex_hull_with_sources, normal_hull,
     surface_sample,
@@ -146,7 +148,7 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
     // The issue asks for all within 6 %. Thin walls (mug, shape sorter, differential carrier,
     // servo horn) and thin limbs do not survive a noise of 0.5 % of the object's size at
     // 2,000 points: held at the level reached, and the issue stays open on it.
-    assert!(outside.len() <= 8, "{outside:?}");
+    assert!(outside.len() <= 7, "{outside:?}");
 }
 
 #[test]
@@ -159,7 +161,8 @@ fn sparse_clouds_give_closed_meshes_within_ten_percent() {
         .collect();
     eprintln!("sparse outside the bounds: {outside:?}");
     assert!(rows.iter().all(|r| r.closed));
-    assert!(outside.len() <= 3, "{outside:?}");
+    // The shape sorter and the servo horn: the interpolation round inflates their thin walls.
+    assert!(outside.len() <= 2, "{outside:?}");
 }
 
 #[test]
@@ -249,9 +252,11 @@ fn rescans_scale_the_volume_by_the_cube_and_follow_the_rotation() {
     }
     // Thin walls at 1,500 points without normals (the mug's, the shape sorter's, the
     // differential carrier's, the servo horn's) are partly bridged by the crust: their
-    // rescans swell by 8–20 %. Held at the level reached: every other rescan is within.
-    eprintln!("rescans off: {} {off:?}", off.len());
-    assert!(off.len() <= 13, "{off:?}");
+    // rescans swell by 8–20 % or shift their centre of mass. Held at the level reached (11 of
+    // the 60 rescans): every other rescan is within both bounds.
+    let rescans_off: BTreeSet<&str> = off.iter().filter_map(|o| o.split(' ').next()).collect();
+    eprintln!("rescans off: {} {off:?}", rescans_off.len());
+    assert!(rescans_off.len() <= 11, "{off:?}");
     eprintln!(
         "rescans: worst volume deviation from s³ {worst_volume:.4}, worst centre of mass {worst_com:.4} of the diagonal"
     );

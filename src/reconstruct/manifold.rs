@@ -17,9 +17,11 @@ use std::collections::VecDeque;
 use super::labelling::{Label, Side};
 use crate::geometry::{Delaunay3, NO_TET};
 
-/// After this many fills, only carving is allowed, which only shrinks the inside and so
-/// always terminates.
-const MAX_FILLS_PER_VERTEX: usize = 4;
+/// After this many fills at a vertex, only carving is allowed there. Carving only shrinks the
+/// inside, so the repair always ends; and a budget per vertex, not a shared one, keeps two
+/// neighbours that undo each other's repair (one carves what the other fills, over and over)
+/// from using up the fills of every other vertex, which would then be carved instead.
+const MAX_FILLS_PER_VERTEX: u8 = 4;
 /// Rounds of mixed repair before carving only, and the limit on all rounds.
 const MIXED_ROUNDS: usize = 6;
 const MAX_ROUNDS: usize = 64;
@@ -48,8 +50,7 @@ pub fn make_manifold(delaunay: &Delaunay3, labels: &mut [Label], is_sample: impl
     }
     let star_of = |v: u32| &star[start[v as usize] as usize..start[v as usize + 1] as usize];
 
-    let mut fills = 0usize;
-    let fill_budget = MAX_FILLS_PER_VERTEX * n_points;
+    let mut fills = vec![0u8; n_points];
     // Mixed repairs for a few rounds, then carving only (which can only shrink the inside,
     // so it ends), without refilling bubbles.
     // The first round checks every sample; later ones only the vertices of the tetrahedra
@@ -105,7 +106,7 @@ pub fn make_manifold(delaunay: &Delaunay3, labels: &mut [Label], is_sample: impl
                 .sum::<usize>();
             let carve = carve_only
                 || !(fillable
-                    && fills < fill_budget
+                    && fills[v as usize] < MAX_FILLS_PER_VERTEX
                     && outside.len() > 1
                     && (inside.len() <= 1 || fill_cost <= flips(&inside)));
             let flipped: Vec<u32> = if carve {
@@ -124,7 +125,7 @@ pub fn make_manifold(delaunay: &Delaunay3, labels: &mut [Label], is_sample: impl
                     .flat_map(|(_, g)| g.iter().copied())
                     .collect()
             } else {
-                fills += 1;
+                fills[v as usize] += 1;
                 outside
                     .iter()
                     .enumerate()
