@@ -2,13 +2,14 @@
 //! the new object's normalised frame under each reading of its principal axes (the four
 //! axis-sign choices, and the swaps of axes whose moments tie), snap each contact to the
 //! nearest point of the new surface facing the same way (taking that face's outward normal),
-//! and re-score with eps_L1 and the hand check. The best reading gives the adapted grasp.
+//! and re-score with eps_L1 and the hand check. The best reading gives the adapted grasp,
+//! re-seated a few small steps along the surface when the new sampling cost it its quality.
 
 use super::{Experience, ShapeFrame};
 use crate::geometry::{Point, Real};
 use crate::grasp::{
     Contact, Crossing, Grasp, GraspOptions, HandConfig, HandKind, SurfaceRays, barrett_config,
-    score_unit_contacts,
+    score_unit_contacts, tangent_basis,
 };
 
 /// An adapted grasp keeps at least this share of the quality a search would settle for.
@@ -35,13 +36,23 @@ pub fn acceptance(stored_quality: Real, threshold: Real) -> Real {
     RETAINED_QUALITY * threshold.min(stored_quality)
 }
 
+/// Steps of the re-seating, as fractions of ρ, coarse to fine.
+const RESEAT_STEPS: [Real; 3] = [1.0 / 16.0, 1.0 / 32.0, 1.0 / 64.0];
+/// Passes over the three contacts at each step, at most.
+const RESEAT_PASSES: usize = 3;
+
 /// The stored triplet of `stored` on `target`: the best of the frame's readings (a
 /// collision-free hand first when `options.hand` asks for one, then the highest eps_L1), with
-/// the friction of `options`. `None` when no reading gives three distinct contacts.
+/// the friction of `options`. When that reading falls short of [`acceptance`], it is re-seated:
+/// each contact in turn is moved a step along the surface in the four tangent directions,
+/// the move that improves the grasp most is kept, and the steps shrink from ρ/16 to ρ/64. The
+/// new sampling of a surface moves a snapped contact by about a sample spacing, enough to cost
+/// a grasp its force closure or put the palm against the object, and a step or two
+/// along the surface gives it back; the grasp stays the stored one, not a search. `None` when
+/// no reading gives three distinct contacts.
 pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) -> Option<Grasp> {
     let mut scratch = Vec::new();
-    let center = target.frame.center;
-    let mut best: Option<(bool, Grasp)> = None;
+    let mut best: Option<Judged> = None;
     for frame in target.frame.readings(target.moments) {
         let contacts = stored
             .contacts
@@ -49,29 +60,83 @@ pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) 
         if !distinct(&contacts.map(|c| c.position)) {
             continue;
         }
-        let quality = score_unit_contacts(&contacts, &center, target.rho, options.mu);
-        let hand: Option<HandConfig> = match options.hand {
-            HandKind::None => None,
-            HandKind::Barrett => barrett_config(&contacts, target.surface, &mut scratch),
-        };
-        let feasible = options.hand == HandKind::None || hand.is_some_and(|h| h.collision_free);
-        let grasp = Grasp {
+        let judged = judge(contacts, target, options, &mut scratch);
+        if best.as_ref().is_none_or(|b| judged.rank() > b.rank()) {
+            best = Some(judged);
+        }
+    }
+    let need = acceptance(stored.quality, options.threshold);
+    let good = |j: &Judged| j.feasible && j.grasp.force_closure && j.grasp.quality >= need;
+    let mut best = best?;
+    for step in RESEAT_STEPS.map(|f| f * target.rho) {
+        for _ in 0..RESEAT_PASSES {
+            if good(&best) {
+                return Some(best.grasp);
+            }
+            let mut moved: Option<Judged> = None;
+            for i in 0..3 {
+                let contact = best.grasp.contacts[i];
+                let (t1, t2) = tangent_basis(&contact.normal);
+                for direction in [t1, -t1, t2, -t2] {
+                    let guess = Contact::new(contact.position + direction * step, contact.normal);
+                    let mut contacts = best.grasp.contacts;
+                    contacts[i] = snap(target.surface, &guess, &mut scratch);
+                    if !distinct(&contacts.map(|c| c.position)) {
+                        continue;
+                    }
+                    let judged = judge(contacts, target, options, &mut scratch);
+                    let bar = moved.as_ref().unwrap_or(&best);
+                    if judged.rank() > bar.rank() {
+                        moved = Some(judged);
+                    }
+                }
+            }
+            match moved {
+                Some(m) => best = m,
+                None => break,
+            }
+        }
+    }
+    Some(best.grasp)
+}
+
+/// A grasp on the new object and whether its hand is feasible.
+struct Judged {
+    feasible: bool,
+    grasp: Grasp,
+}
+
+impl Judged {
+    /// The order of preference: a feasible hand, then force closure, then eps_L1.
+    fn rank(&self) -> (bool, bool, Real) {
+        (self.feasible, self.grasp.force_closure, self.grasp.quality)
+    }
+}
+
+/// Scores `contacts` on `target` (eps_L1 and, when asked for, the hand).
+fn judge(
+    contacts: [Contact; 3],
+    target: &AdaptTarget,
+    options: &GraspOptions,
+    scratch: &mut Vec<Crossing>,
+) -> Judged {
+    let center = target.frame.center;
+    let quality = score_unit_contacts(&contacts, &center, target.rho, options.mu);
+    let hand: Option<HandConfig> = match options.hand {
+        HandKind::None => None,
+        HandKind::Barrett => barrett_config(&contacts, target.surface, scratch),
+    };
+    Judged {
+        feasible: options.hand == HandKind::None || hand.is_some_and(|h| h.collision_free),
+        grasp: Grasp {
             contacts,
             quality: quality.eps,
             force_closure: quality.force_closure,
             center_of_mass: center.coords.into(),
             torque_radius: target.rho,
             hand,
-        };
-        let better = match &best {
-            None => true,
-            Some((f, b)) => (feasible, grasp.quality) > (*f, b.quality),
-        };
-        if better {
-            best = Some((feasible, grasp));
-        }
+        },
     }
-    best.map(|(_, g)| g)
 }
 
 /// The contact `guess` on the new surface: its nearest point, with that face's outward
