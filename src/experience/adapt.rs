@@ -37,7 +37,7 @@ pub fn acceptance(stored_quality: Real, threshold: Real) -> Real {
 }
 
 /// Steps of the re-seating, as fractions of ρ, coarse to fine.
-const RESEAT_STEPS: [Real; 3] = [1.0 / 16.0, 1.0 / 32.0, 1.0 / 64.0];
+const RESEAT_STEPS: [Real; 4] = [1.0 / 8.0, 1.0 / 16.0, 1.0 / 32.0, 1.0 / 64.0];
 /// Passes over the three contacts at each step, at most.
 const RESEAT_PASSES: usize = 3;
 
@@ -45,7 +45,7 @@ const RESEAT_PASSES: usize = 3;
 /// collision-free hand first when `options.hand` asks for one, then the highest eps_L1), with
 /// the friction of `options`. When that reading falls short of [`acceptance`], it is re-seated:
 /// each contact in turn is moved a step along the surface in the four tangent directions,
-/// the move that improves the grasp most is kept, and the steps shrink from ρ/16 to ρ/64. The
+/// the move that improves the grasp most is kept, and the steps shrink from ρ/8 to ρ/64. The
 /// new sampling of a surface moves a snapped contact by about a sample spacing, enough to cost
 /// a grasp its force closure or put the palm against the object, and a step or two
 /// along the surface gives it back; the grasp stays the stored one, not a search. `None` when
