@@ -14,10 +14,10 @@
 //! centring makes 0), the low orders where the shape's energy is (8 coordinates prune too
 //! little, measured: 1.8 ms against 0.85 ms for 16 at 100,000 entries). Distance in the key
 //! is a lower bound of the full distance, so the entries within a radius in the key include
-//! every entry within it in full. A lookup first
-//! takes the k nearest in the key: their full distances bound the k-th nearest full distance,
-//! so the radius shrinks to that bound (or the threshold); then every entry within the radius
-//! in the key is measured in full. The lookup is exact.
+//! every entry within it in full. A lookup first takes the k nearest in the key: their full
+//! distances bound the k-th nearest full distance, so the radius shrinks to that bound (or
+//! the threshold); then every entry within the radius in the key is measured in full. The
+//! lookup is exact.
 //!
 //! kiddo cannot split a bucket whose points all share one coordinate (33 equal keys): such an
 //! entry is kept in a short overflow list that every lookup scans.

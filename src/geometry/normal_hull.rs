@@ -62,7 +62,7 @@
 //! O(neighbours² × check neighbours) arithmetic, then the hull of the plain hull's vertices
 //! and the added points; nothing is quadratic in the cloud.
 
-use std::collections::HashMap;
+use std::collections::HashSet;
 use std::num::NonZero;
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
@@ -173,11 +173,11 @@ pub fn normal_hull(
     // coordinates' rounding), so that the final hull has no more points than it needs.
     let (lo, hi) = bounding_box(&hull.vertices);
     let cell = 1e-9 * (hi - lo).norm();
-    let mut seen = HashMap::with_capacity(found.len());
+    let mut seen = HashSet::with_capacity(found.len());
     let mut points = hull.vertices.clone();
     points.extend(found.into_iter().filter(|q| {
         let key = q.coords.map(|c| (c / cell).round() as i64);
-        seen.insert([key.x, key.y, key.z], ()).is_none()
+        seen.insert([key.x, key.y, key.z])
     }));
     if points.len() == hull.vertices.len() {
         return hull.clone();
