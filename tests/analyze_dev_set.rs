@@ -145,10 +145,13 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
         median(rows.iter().map(|r| r.volume.abs()).collect())
     );
     assert!(rows.iter().all(|r| r.closed));
-    // The issue asks for all within 6 %. Thin walls (mug, shape sorter, differential carrier,
-    // servo horn) and thin limbs do not survive a noise of 0.5 % of the object's size at
-    // 2,000 points: held at the level reached, and the issue stays open on it.
-    assert!(outside.len() <= 7, "{outside:?}");
+    // The issue asks for all within 6 %. The walls of the shape sorter and the servo horn are
+    // 4 noise deviations thick (0.5 % of the object's size), the mug's and the differential
+    // carrier's 8: their two sides' noise layers meet, and the smoothing merges them. On noisy
+    // copies drawn anew from the full clouds (six each), the other objects are within 6 % on
+    // 155 of 156, but here the bunny (+6.6 %) and the WSG-50 body (-9.7 %) are not: held at
+    // the level reached, and the issue stays open on it.
+    assert!(outside.len() <= 6, "{outside:?}");
 }
 
 #[test]

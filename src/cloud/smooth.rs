@@ -1,5 +1,6 @@
-//! Smoothing of noisy clouds: each point is projected onto the plane fitted to its nearest
-//! neighbours (principal component analysis), but only when the cloud is noisy.
+//! Smoothing of noisy clouds: each point is projected onto the surface fitted to its nearest
+//! neighbours (a quadric height field over their principal plane, the moving least squares
+//! of degree 2), but only when the cloud is noisy.
 //!
 //! Not in the paper, whose clouds came from meshes. A depth sensor's noise scatters the points
 //! into a layer as thick as a fraction of their spacing, and the crust then finds no surface
@@ -10,7 +11,7 @@
 use std::num::NonZero;
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
-use nalgebra::{Matrix3, SymmetricEigen};
+use nalgebra::{Matrix3, Matrix6, SymmetricEigen, Vector6};
 use rayon::prelude::*;
 
 use crate::geometry::{Point, PointCloud, Real, Vector, kd_tree};
@@ -27,9 +28,10 @@ pub struct SmoothOptions {
     /// below 0.21, thin walls included, while a noise of 0.5 % of the object's size gives
     /// 0.23–0.29; denser clouds move both further apart).
     pub noise_threshold: Real,
-    /// Neighbours of the plane each point of a noisy cloud is projected on (default 10, as
-    /// the denoising).
-    pub plane_neighbours: usize,
+    /// Neighbours of the quadric each point of a noisy cloud is projected on (default 16: on
+    /// noisy copies of the dev clouds, 12 leaves more noise and 20 reaches across more thin
+    /// walls; a quadric has six coefficients, so fewer than 10 fall back to the plane).
+    pub fit_neighbours: usize,
 }
 
 impl Default for SmoothOptions {
@@ -37,7 +39,7 @@ impl Default for SmoothOptions {
         Self {
             probe_neighbours: 4,
             noise_threshold: 0.2,
-            plane_neighbours: 10,
+            fit_neighbours: 16,
         }
     }
 }
@@ -45,52 +47,111 @@ impl Default for SmoothOptions {
 /// Points whose neighbourhoods the noise probe measures, at most.
 const PROBE_POINTS: usize = 2_000;
 
-/// The plane fitted to the `k` nearest neighbours in `points` (indexed by `tree`) of each of
-/// `at`: (centroid, unit normal, thickness / spread).
-fn local_planes_of(
-    at: &[Point],
+/// The `k` nearest neighbours of `p` in `points` (indexed by `tree`), `p` itself included
+/// when it is one of them.
+fn neighbourhood(
+    p: &Point,
     points: &[Point],
     tree: &ImmutableKdTree<f64, 3>,
     k: NonZero<usize>,
-) -> Vec<(Point, Vector, Real)> {
-    at.par_iter()
-        .map(|p| {
-            let neighbours = tree
-                .query(&[p.x, p.y, p.z])
-                .nearest_n::<SquaredEuclidean<f64>>(k)
-                .execute();
-            let centroid = neighbours
-                .iter()
-                .fold(Vector::zeros(), |s, n| s + points[n.item as usize].coords)
-                / neighbours.len() as Real;
-            let covariance = neighbours.iter().fold(Matrix3::zeros(), |c, n| {
-                let d = points[n.item as usize].coords - centroid;
-                c + d * d.transpose()
-            });
-            let eigen = SymmetricEigen::new(covariance);
-            let mut order = [0, 1, 2];
-            order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
-            let (l0, l1) = (
-                eigen.eigenvalues[order[0]].max(0.0),
-                eigen.eigenvalues[order[1]],
-            );
-            let ratio = if l1 > 0.0 { (l0 / l1).sqrt() } else { 0.0 };
-            (
-                Point::from(centroid),
-                eigen.eigenvectors.column(order[0]).into_owned(),
-                ratio,
-            )
-        })
+) -> Vec<Point> {
+    tree.query(&[p.x, p.y, p.z])
+        .nearest_n::<SquaredEuclidean<f64>>(k)
+        .execute()
+        .iter()
+        .map(|n| points[n.item as usize])
         .collect()
 }
 
-/// The cloud with every point projected onto its local plane when the cloud is noisy, and
+/// The principal frame of a neighbourhood: its centroid, and the eigenvalues (ascending) and
+/// unit eigenvectors of its scatter matrix; the first axis is the normal of the fitted plane.
+struct PrincipalFrame {
+    centroid: Point,
+    scatter: [Real; 3],
+    axes: [Vector; 3],
+}
+
+impl PrincipalFrame {
+    fn of(neighbours: &[Point]) -> Self {
+        let centroid =
+            neighbours.iter().fold(Vector::zeros(), |s, q| s + q.coords) / neighbours.len() as Real;
+        let scatter = neighbours.iter().fold(Matrix3::zeros(), |c, q| {
+            let d = q.coords - centroid;
+            c + d * d.transpose()
+        });
+        let eigen = SymmetricEigen::new(scatter);
+        let mut order = [0, 1, 2];
+        order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
+        Self {
+            centroid: Point::from(centroid),
+            scatter: order.map(|i| eigen.eigenvalues[i]),
+            axes: order.map(|i| eigen.eigenvectors.column(i).into_owned()),
+        }
+    }
+
+    /// The neighbourhood's thickness over its spread, √(λ₀/λ₁).
+    fn flatness(&self) -> Real {
+        let [l0, l1, _] = self.scatter;
+        if l1 > 0.0 {
+            (l0.max(0.0) / l1).sqrt()
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Neighbourhoods smaller than this are projected on their plane: a quadric has six
+/// coefficients.
+const QUADRIC_MIN_NEIGHBOURS: usize = 10;
+
+/// `p` projected onto the quadric height field fitted (least squares) to its neighbours over
+/// their principal plane, or onto that plane when the fit is degenerate.
+///
+/// The plane alone passes through the neighbours' centroid, which lies on the concave side
+/// of a curved surface: on a sphere of radius R whose neighbourhoods have radius r, every
+/// point would move inward by about r²/(4R), and the volume shrink by 3r²/(4R²) (2 % on a
+/// 2,000-point sphere, more on thin limbs). The quadric follows the curvature.
+fn project_on_quadric(p: &Point, neighbours: &[Point]) -> Point {
+    let frame = PrincipalFrame::of(neighbours);
+    let [normal, t1, t2] = frame.axes;
+    let on_plane = p - normal * normal.dot(&(p - frame.centroid));
+    // Tangent coordinates scaled by the neighbourhood's radius, for a well-conditioned fit.
+    let radius = neighbours
+        .iter()
+        .map(|q| (q - frame.centroid).norm())
+        .fold(0.0, Real::max);
+    if neighbours.len() < QUADRIC_MIN_NEIGHBOURS || radius <= 0.0 {
+        return on_plane;
+    }
+    let monomials = |d: Vector| {
+        let (u, v) = (d.dot(&t1) / radius, d.dot(&t2) / radius);
+        Vector6::new(1.0, u, v, u * u, u * v, v * v)
+    };
+    let (mut normal_matrix, mut rhs) = (Matrix6::zeros(), Vector6::zeros());
+    for q in neighbours {
+        let d = q - frame.centroid;
+        let m = monomials(d);
+        normal_matrix += m * m.transpose();
+        rhs += m * d.dot(&normal);
+    }
+    let Some(coefficients) = normal_matrix.cholesky().map(|c| c.solve(&rhs)) else {
+        return on_plane;
+    };
+    let height = monomials(p - frame.centroid).dot(&coefficients);
+    // A fit that leaves the neighbourhood (a fold) is no better than the plane.
+    if !height.is_finite() || height.abs() > radius {
+        return on_plane;
+    }
+    on_plane + normal * height
+}
+
+/// The cloud with every point projected onto its local quadric when the cloud is noisy, and
 /// whether it was.
 pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> (PointCloud, bool) {
     let clamp = |k: usize| NonZero::new(k.min(cloud.len()));
-    let (Some(probe), Some(plane)) = (
+    let (Some(probe), Some(fit)) = (
         clamp(options.probe_neighbours),
-        clamp(options.plane_neighbours),
+        clamp(options.fit_neighbours),
     ) else {
         return (cloud.clone(), false);
     };
@@ -104,24 +165,76 @@ pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> (PointCloud, bool)
     // neighbourhoods taken in the whole cloud.
     let stride = points.len().div_ceil(PROBE_POINTS);
     let probed: Vec<Point> = points.iter().step_by(stride).copied().collect();
-    let mut ratios: Vec<Real> = local_planes_of(&probed, points, &tree, probe)
-        .iter()
-        .map(|&(_, _, r)| r)
+    let mut ratios: Vec<Real> = probed
+        .par_iter()
+        .map(|p| PrincipalFrame::of(&neighbourhood(p, points, &tree, probe)).flatness())
         .collect();
     let middle = ratios.len() / 2;
     let median = *ratios.select_nth_unstable_by(middle, Real::total_cmp).1;
     if median <= options.noise_threshold {
         return (cloud.clone(), false);
     }
-    let planes = local_planes_of(points, points, &tree, plane);
     let projected = points
-        .iter()
-        .zip(&planes)
-        .map(|(p, (c, n, _))| p - n * n.dot(&(p - c)))
+        .par_iter()
+        .map(|p| project_on_quadric(p, &neighbourhood(p, points, &tree, fit)))
         .collect();
     let normals = cloud.normals().map(<[Vector]>::to_vec);
     match PointCloud::new(projected, normals) {
         Ok(smoothed) => (smoothed, true),
         Err(_) => (cloud.clone(), false),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, Normal, UnitSphere};
+
+    use super::*;
+
+    /// `n` points on the unit sphere with N(0, sigma²) noise on every coordinate.
+    fn noisy_sphere(n: usize, sigma: Real, seed: u64) -> PointCloud {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let noise = Normal::new(0.0, sigma).unwrap();
+        let points = (0..n)
+            .map(|_| {
+                let [x, y, z]: [Real; 3] = UnitSphere.sample(&mut rng);
+                let mut jitter = || noise.sample(&mut rng);
+                Point::new(x + jitter(), y + jitter(), z + jitter())
+            })
+            .collect();
+        PointCloud::new(points, None).unwrap()
+    }
+
+    /// The mean and the standard deviation of the points' distances from the origin.
+    fn radii(cloud: &PointCloud) -> (Real, Real) {
+        let r: Vec<Real> = cloud.points().iter().map(|p| p.coords.norm()).collect();
+        let mean = r.iter().sum::<Real>() / r.len() as Real;
+        let variance = r.iter().map(|x| (x - mean).powi(2)).sum::<Real>() / r.len() as Real;
+        (mean, variance.sqrt())
+    }
+
+    #[test]
+    fn a_noisy_sphere_is_smoothed_without_shrinking() {
+        // The dev set's noise: 0.5 % of the bounding-box diagonal (2√3) on every coordinate.
+        let sigma = 0.005 * 2.0 * 3.0_f64.sqrt();
+        let cloud = noisy_sphere(2_000, sigma, 4);
+        let (smoothed, noisy) = smooth(&cloud, &SmoothOptions::default());
+        assert!(noisy, "a noise of {sigma} is detected");
+        let (mean, spread) = radii(&smoothed);
+        // The plane through the neighbours' centroid would put the points at r ≈ 0.992.
+        assert!((mean - 1.0).abs() < 0.002, "mean radius {mean}");
+        assert!(
+            spread < 0.6 * sigma,
+            "radius spread {spread} against a noise {sigma}"
+        );
+    }
+
+    #[test]
+    fn a_clean_cloud_is_left_alone() {
+        let cloud = noisy_sphere(2_000, 0.0, 5);
+        let (smoothed, noisy) = smooth(&cloud, &SmoothOptions::default());
+        assert!(!noisy);
+        assert_eq!(smoothed.points(), cloud.points());
     }
 }
