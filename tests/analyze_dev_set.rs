@@ -179,22 +179,25 @@ fn noisy_copy(full: &PointCloud, diagonal: f64, seed: u64) -> PointCloud {
 
 #[test]
 fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
-    // The method, not the one noisy draw of the dev set: two more noisy copies of every full
-    // cloud, by the same recipe.
+    // The method, not the one noisy draw of the dev set: two more noisy copies of every
+    // object by the same recipe, one of its 2,000-point full cloud and one of 10,000 points
+    // drawn from its true mesh (the holdout's full clouds have 10,000 points).
     let mut errors = Vec::new();
     let mut outside = Vec::new();
     for object in common::objects() {
         let id = object["id"].as_str().unwrap();
-        let full = common::cloud(&format!("objects/{id}/full.ply"));
         let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
-        for seed in [1000, 1001] {
-            let cloud = noisy_copy(&full, diagonal, seed);
+        let sparse = common::cloud(&format!("objects/{id}/full.ply"));
+        let dense = surface_sample(&common::true_mesh(id), 10_000, 7).unwrap();
+        for (full, seed) in [(&sparse, 1000), (&dense, 1001)] {
+            let n = full.len();
+            let cloud = noisy_copy(full, diagonal, seed);
             let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new())
-                .unwrap_or_else(|e| panic!("noisy copy {seed} of {id}: {e}"));
+                .unwrap_or_else(|e| panic!("noisy copy of {n} points of {id}: {e}"));
             let row = Row::new(id, &analysis, object);
-            assert!(row.closed, "noisy copy {seed} of {id}");
+            assert!(row.closed, "noisy copy of {n} points of {id}");
             if !(row.confidence >= 0.90 && row.volume.abs() <= 0.06) {
-                outside.push(format!("{id}/{seed} {:+.3}", row.volume));
+                outside.push(format!("{id}/{n} {:+.3}", row.volume));
             }
             errors.push(row.volume.abs());
         }
@@ -205,7 +208,8 @@ fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
         outside.len()
     );
     // Outside: both copies of the four objects whose walls are 4–8 noise deviations thick
-    // (mug, shape sorter, differential carrier, servo horn; see the test above).
+    // (mug, shape sorter, differential carrier, servo horn; see the test above), and on this
+    // draw the torus's 10,000-point copy (+13.6 %).
     assert!(outside.len() <= 9, "{outside:?}");
     assert!(median_error <= 0.03);
 }

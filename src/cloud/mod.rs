@@ -12,4 +12,4 @@ pub use decimate::{DecimateOptions, decimate};
 pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
 pub use interpolate::{InterpolateOptions, interpolate};
 pub use random_reduction::random_reduction;
-pub use smooth::{SmoothOptions, smooth};
+pub use smooth::{SmoothOptions, is_noisy, noise_probe, smooth};

@@ -145,18 +145,12 @@ fn project_on_quadric(p: &Point, neighbours: &[Point]) -> Point {
     on_plane + normal * height
 }
 
-/// The cloud with every point projected onto its local quadric when the cloud is noisy, and
-/// whether it was.
-pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> (PointCloud, bool) {
-    let clamp = |k: usize| NonZero::new(k.min(cloud.len()));
-    let (Some(probe), Some(fit)) = (
-        clamp(options.probe_neighbours),
-        clamp(options.fit_neighbours),
-    ) else {
-        return (cloud.clone(), false);
-    };
+/// The median thickness over spread of the points' smallest neighbourhoods
+/// ([`SmoothOptions::probe_neighbours`]); `None` for fewer than four points.
+pub fn noise_probe(cloud: &PointCloud, options: &SmoothOptions) -> Option<Real> {
+    let probe = NonZero::new(options.probe_neighbours.min(cloud.len()))?;
     if cloud.len() < 4 {
-        return (cloud.clone(), false);
+        return None;
     }
     let points = cloud.points();
     let tree = kd_tree(points);
@@ -170,19 +164,28 @@ pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> (PointCloud, bool)
         .map(|p| PrincipalFrame::of(&neighbourhood(p, points, &tree, probe)).flatness())
         .collect();
     let middle = ratios.len() / 2;
-    let median = *ratios.select_nth_unstable_by(middle, Real::total_cmp).1;
-    if median <= options.noise_threshold {
-        return (cloud.clone(), false);
-    }
+    Some(*ratios.select_nth_unstable_by(middle, Real::total_cmp).1)
+}
+
+/// Whether the cloud is noisy: its [`noise_probe`] above [`SmoothOptions::noise_threshold`].
+pub fn is_noisy(cloud: &PointCloud, options: &SmoothOptions) -> bool {
+    noise_probe(cloud, options).is_some_and(|median| median > options.noise_threshold)
+}
+
+/// The cloud with every point projected onto its local quadric (of
+/// [`SmoothOptions::fit_neighbours`] points), for a cloud found [`is_noisy`].
+pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> PointCloud {
+    let Some(fit) = NonZero::new(options.fit_neighbours.min(cloud.len())) else {
+        return cloud.clone();
+    };
+    let points = cloud.points();
+    let tree = kd_tree(points);
     let projected = points
         .par_iter()
         .map(|p| project_on_quadric(p, &neighbourhood(p, points, &tree, fit)))
         .collect();
     let normals = cloud.normals().map(<[Vector]>::to_vec);
-    match PointCloud::new(projected, normals) {
-        Ok(smoothed) => (smoothed, true),
-        Err(_) => (cloud.clone(), false),
-    }
+    PointCloud::new(projected, normals).unwrap_or_else(|_| cloud.clone())
 }
 
 #[cfg(test)]
@@ -219,8 +222,11 @@ mod tests {
         // The dev set's noise: 0.5 % of the bounding-box diagonal (2√3) on every coordinate.
         let sigma = 0.005 * 2.0 * 3.0_f64.sqrt();
         let cloud = noisy_sphere(2_000, sigma, 4);
-        let (smoothed, noisy) = smooth(&cloud, &SmoothOptions::default());
-        assert!(noisy, "a noise of {sigma} is detected");
+        assert!(
+            is_noisy(&cloud, &SmoothOptions::default()),
+            "a noise of {sigma} is detected"
+        );
+        let smoothed = smooth(&cloud, &SmoothOptions::default());
         let (mean, spread) = radii(&smoothed);
         // The plane through the neighbours' centroid would put the points at r ≈ 0.992.
         assert!((mean - 1.0).abs() < 0.002, "mean radius {mean}");
@@ -231,10 +237,8 @@ mod tests {
     }
 
     #[test]
-    fn a_clean_cloud_is_left_alone() {
+    fn a_clean_cloud_is_not_taken_for_noisy() {
         let cloud = noisy_sphere(2_000, 0.0, 5);
-        let (smoothed, noisy) = smooth(&cloud, &SmoothOptions::default());
-        assert!(!noisy);
-        assert_eq!(smoothed.points(), cloud.points());
+        assert!(!is_noisy(&cloud, &SmoothOptions::default()));
     }
 }
