@@ -23,10 +23,11 @@ pub struct SmoothOptions {
     /// enough that they rarely reach across a thin wall sampled on both sides).
     pub probe_neighbours: usize,
     /// The cloud is noisy when the median over points of (thickness / spread) of their
-    /// neighbourhoods, √(λ₀/λ₁) of the local covariance, exceeds this (default 0.2: on the
-    /// dev set, clean clouds of 2,000 points stay at or below 0.11 and of 800 points at or
-    /// below 0.21, thin walls included, while a noise of 0.5 % of the object's size gives
-    /// 0.23–0.29; denser clouds move both further apart).
+    /// neighbourhoods, √(λ₀/λ₁) of the local covariance, exceeds this (default 0.2: samples of
+    /// the dev meshes with normals stay at or below 0.04 at 2,000 points and 0.08 at 800;
+    /// without normals a thin wall's far side counts, up to 0.10 at 2,000 and 0.23 at 800 (the
+    /// shape sorter's walls); a noise of 0.5 % of the object's size gives 0.23–0.29 at 2,000
+    /// points and 0.27 or more at 10,000).
     pub noise_threshold: Real,
     /// Neighbours of the quadric each point of a noisy cloud is projected on (default 16: on
     /// noisy copies of the dev clouds, 12 leaves more noise and 20 reaches across more thin
@@ -47,18 +48,34 @@ impl Default for SmoothOptions {
 /// Points whose neighbourhoods the noise probe measures, at most.
 const PROBE_POINTS: usize = 2_000;
 
-/// The `k` nearest neighbours of `p` in `points` (indexed by `tree`), `p` itself included
-/// when it is one of them.
+/// The `k` nearest neighbours of point `i` of `cloud` (indexed by `tree`), itself included.
+/// When the cloud has normals, only the points facing the same way (normals less than 90°
+/// apart) count: the others are the far side of a wall thinner than the sampling, not noise,
+/// and they are looked for among the 3k nearest.
 fn neighbourhood(
-    p: &Point,
-    points: &[Point],
+    cloud: &PointCloud,
+    i: usize,
     tree: &ImmutableKdTree<f64, 3>,
     k: NonZero<usize>,
 ) -> Vec<Point> {
-    tree.query(&[p.x, p.y, p.z])
-        .nearest_n::<SquaredEuclidean<f64>>(k)
+    let points = cloud.points();
+    let at = [points[i].x, points[i].y, points[i].z];
+    let query = tree.query(&at);
+    let Some(normals) = cloud.normals() else {
+        return query
+            .nearest_n::<SquaredEuclidean<f64>>(k)
+            .execute()
+            .iter()
+            .map(|n| points[n.item as usize])
+            .collect();
+    };
+    let wider = NonZero::new((3 * k.get()).min(points.len())).unwrap_or(k);
+    query
+        .nearest_n::<SquaredEuclidean<f64>>(wider)
         .execute()
         .iter()
+        .filter(|n| normals[n.item as usize].dot(&normals[i]) > 0.0)
+        .take(k.get())
         .map(|n| points[n.item as usize])
         .collect()
 }
@@ -158,10 +175,10 @@ pub fn noise_probe(cloud: &PointCloud, options: &SmoothOptions) -> Option<Real> 
     // standard error on 2,000 points is far below the margin around the threshold), with the
     // neighbourhoods taken in the whole cloud.
     let stride = points.len().div_ceil(PROBE_POINTS);
-    let probed: Vec<Point> = points.iter().step_by(stride).copied().collect();
+    let probed: Vec<usize> = (0..points.len()).step_by(stride).collect();
     let mut ratios: Vec<Real> = probed
         .par_iter()
-        .map(|p| PrincipalFrame::of(&neighbourhood(p, points, &tree, probe)).flatness())
+        .map(|&i| PrincipalFrame::of(&neighbourhood(cloud, i, &tree, probe)).flatness())
         .collect();
     let middle = ratios.len() / 2;
     Some(*ratios.select_nth_unstable_by(middle, Real::total_cmp).1)
@@ -180,9 +197,9 @@ pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> PointCloud {
     };
     let points = cloud.points();
     let tree = kd_tree(points);
-    let projected = points
-        .par_iter()
-        .map(|p| project_on_quadric(p, &neighbourhood(p, points, &tree, fit)))
+    let projected = (0..points.len())
+        .into_par_iter()
+        .map(|i| project_on_quadric(&points[i], &neighbourhood(cloud, i, &tree, fit)))
         .collect();
     let normals = cloud.normals().map(<[Vector]>::to_vec);
     PointCloud::new(projected, normals).unwrap_or_else(|_| cloud.clone())
@@ -240,5 +257,25 @@ mod tests {
     fn a_clean_cloud_is_not_taken_for_noisy() {
         let cloud = noisy_sphere(2_000, 0.0, 5);
         assert!(!is_noisy(&cloud, &SmoothOptions::default()));
+    }
+
+    #[test]
+    fn a_wall_thinner_than_the_sampling_is_noise_only_without_normals() {
+        // Both faces of a 1 × 1 wall 0.01 thick, 400 samples each (spacing about 0.05): the
+        // nearest neighbours of a sample reach across the wall.
+        use rand::Rng;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(6);
+        let (mut points, mut normals) = (Vec::new(), Vec::new());
+        for (z, nz) in [(0.0, -1.0), (0.01, 1.0)] {
+            for _ in 0..400 {
+                points.push(Point::new(rng.random(), rng.random(), z));
+                normals.push(Vector::new(0.0, 0.0, nz));
+            }
+        }
+        let options = SmoothOptions::default();
+        let bare = PointCloud::new(points.clone(), None).unwrap();
+        assert!(is_noisy(&bare, &options));
+        let with_normals = PointCloud::new(points, Some(normals)).unwrap();
+        assert!(!is_noisy(&with_normals, &options));
     }
 }
