@@ -3,7 +3,8 @@
 //! axis-sign choices, and the swaps of axes whose moments tie), snap each contact to the
 //! nearest point of the new surface facing the same way (taking that face's outward normal),
 //! and re-score with eps_L1 and the hand check. The best reading gives the adapted grasp,
-//! re-seated a few small steps along the surface when the new sampling cost it its quality.
+//! re-seated a few small steps along the surface when the new sampling cost it its quality;
+//! when that is still short, the readings turned a little about each axis are tried too.
 
 use super::{Experience, ShapeFrame};
 use crate::geometry::{Point, Real};
@@ -48,30 +49,81 @@ const RESEAT_PASSES: usize = 3;
 /// the move that improves the grasp most is kept, and the steps shrink from ρ/8 to ρ/64. The
 /// new sampling of a surface moves a snapped contact by about a sample spacing, enough to cost
 /// a grasp its force closure or put the palm against the object, and a step or two
-/// along the surface gives it back; the grasp stays the stored one, not a search. `None` when
-/// no reading gives three distinct contacts.
+/// along the surface gives it back; the grasp stays the stored one, not a search. When even
+/// that falls short, every reading turned by ±15° and ±30° about each of its axes is tried
+/// and the best re-seated in turn (about 15–20 ms more on the teddy, only then; a search
+/// costs 50–100 ms). `None` when no reading gives three distinct contacts.
 pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) -> Option<Grasp> {
     let mut scratch = Vec::new();
+    let need = acceptance(stored.quality, options.threshold);
+    let good = |j: &Judged| j.feasible && j.grasp.force_closure && j.grasp.quality >= need;
+    let readings = target.frame.readings(target.moments);
+    let best = best_reading(stored, &readings, target, options, &mut scratch)?;
+    let best = reseat(best, target, options, &good, &mut scratch);
+    if good(&best) {
+        return Some(best.grasp);
+    }
+    // Principal axes are only as well fixed as their moments are apart: where a rescan turned
+    // them, the stored triplet lands beside its places. Turned readings, re-seated.
+    let turned: Vec<ShapeFrame> = readings
+        .iter()
+        .flat_map(|frame| {
+            (0..3).flat_map(move |axis| TURNS.map(|angle| frame.turned(axis, angle.to_radians())))
+        })
+        .collect();
+    let Some(other) = best_reading(stored, &turned, target, options, &mut scratch) else {
+        return Some(best.grasp);
+    };
+    let other = reseat(other, target, options, &good, &mut scratch);
+    Some(
+        if other.rank() > best.rank() {
+            other
+        } else {
+            best
+        }
+        .grasp,
+    )
+}
+
+/// Turns of the frame about each of its axes tried when no plain reading is accepted, degrees.
+const TURNS: [Real; 4] = [-30.0, -15.0, 15.0, 30.0];
+
+/// The best of `stored`'s triplet read in each of `frames` and snapped to the target.
+fn best_reading(
+    stored: &Experience,
+    frames: &[ShapeFrame],
+    target: &AdaptTarget,
+    options: &GraspOptions,
+    scratch: &mut Vec<Crossing>,
+) -> Option<Judged> {
     let mut best: Option<Judged> = None;
-    for frame in target.frame.readings(target.moments) {
+    for frame in frames {
         let contacts = stored
             .contacts
-            .map(|local| snap(target.surface, &frame.to_world(&local), &mut scratch));
+            .map(|local| snap(target.surface, &frame.to_world(&local), scratch));
         if !distinct(&contacts.map(|c| c.position)) {
             continue;
         }
-        let judged = judge(contacts, target, options, &mut scratch);
+        let judged = judge(contacts, target, options, scratch);
         if best.as_ref().is_none_or(|b| judged.rank() > b.rank()) {
             best = Some(judged);
         }
     }
-    let need = acceptance(stored.quality, options.threshold);
-    let good = |j: &Judged| j.feasible && j.grasp.force_closure && j.grasp.quality >= need;
-    let mut best = best?;
+    best
+}
+
+/// `best` re-seated (see [`adapt`]) until it is `good` or no step improves it.
+fn reseat(
+    mut best: Judged,
+    target: &AdaptTarget,
+    options: &GraspOptions,
+    good: &impl Fn(&Judged) -> bool,
+    scratch: &mut Vec<Crossing>,
+) -> Judged {
     for step in RESEAT_STEPS.map(|f| f * target.rho) {
         for _ in 0..RESEAT_PASSES {
             if good(&best) {
-                return Some(best.grasp);
+                return best;
             }
             let mut moved: Option<Judged> = None;
             for i in 0..3 {
@@ -80,11 +132,11 @@ pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) 
                 for direction in [t1, -t1, t2, -t2] {
                     let guess = Contact::new(contact.position + direction * step, contact.normal);
                     let mut contacts = best.grasp.contacts;
-                    contacts[i] = snap(target.surface, &guess, &mut scratch);
+                    contacts[i] = snap(target.surface, &guess, scratch);
                     if !distinct(&contacts.map(|c| c.position)) {
                         continue;
                     }
-                    let judged = judge(contacts, target, options, &mut scratch);
+                    let judged = judge(contacts, target, options, scratch);
                     let bar = moved.as_ref().unwrap_or(&best);
                     if judged.rank() > bar.rank() {
                         moved = Some(judged);
@@ -97,7 +149,7 @@ pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) 
             }
         }
     }
-    Some(best.grasp)
+    best
 }
 
 /// A grasp on the new object and whether its hand is feasible.

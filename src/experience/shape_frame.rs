@@ -94,6 +94,17 @@ impl ShapeFrame {
         frames
     }
 
+    /// The same frame turned by `angle` (radians) about its own axis `axis`.
+    pub fn turned(&self, axis: usize, angle: Real) -> Self {
+        let about = Vector::ith(axis, 1.0);
+        let turn =
+            nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_unchecked(about), angle);
+        Self {
+            axes: turn.matrix() * self.axes,
+            ..*self
+        }
+    }
+
     /// A contact of the object, in this frame (dimensionless position, unit normal).
     pub fn to_local(&self, contact: &Contact) -> Contact {
         Contact::new(
