@@ -8,7 +8,7 @@ mod common;
 use graspd::experience::{AdaptTarget, Experience, ShapeFrame, accepted, adapt};
 use graspd::geometry::{PointCloud, surface_sample};
 use graspd::grasp::{Contact, ObjectFrame, SurfaceRays, tangent_basis};
-use graspd::planner::{Analysis, Cancel, PlanOptions, experience_of, plan};
+use graspd::planner::{Analysis, Cancel, PlanOptions, analyze_shape, experience_of, plan};
 
 /// Each object's stored experience (from its full cloud) and the analysis of its first rescan.
 fn stored_and_rescanned(id: &str, options: &PlanOptions) -> (Experience, Analysis) {
@@ -46,7 +46,7 @@ fn a_rescan_whose_principal_axes_turned_is_read_turned_back() {
     for seed in 500..508 {
         let sample = surface_sample(&mesh, 3_000, seed).unwrap();
         let rescan = PointCloud::new(sample.points().to_vec(), None).unwrap();
-        let a = plan(&rescan, &options, &Cancel::new()).unwrap().analysis;
+        let a = analyze_shape(&rescan, &options.analyze, &Cancel::new()).unwrap();
         let surface = SurfaceRays::new(&a.mesh).unwrap();
         let target = AdaptTarget {
             frame: ShapeFrame::of(&a.mass),

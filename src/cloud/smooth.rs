@@ -1,6 +1,6 @@
-//! Smoothing of noisy clouds: each point is projected onto the surface fitted to its nearest
-//! neighbours (a quadric height field over their principal plane, the moving least squares
-//! of degree 2), but only when the cloud is noisy.
+//! Smoothing of noisy clouds: [`is_noisy`] tells a noisy cloud from a clean one, and
+//! [`smooth`] projects each point onto the surface fitted to its nearest neighbours (a quadric
+//! height field over their principal plane, the moving least squares of degree 2).
 //!
 //! Not in the paper, whose clouds came from meshes. A depth sensor's noise scatters the points
 //! into a layer as thick as a fraction of their spacing, and the crust then finds no surface

@@ -75,14 +75,12 @@ pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) 
         return Some(best.grasp);
     };
     let other = reseat(other, target, options, &good, &mut scratch);
-    Some(
-        if other.rank() > best.rank() {
-            other
-        } else {
-            best
-        }
-        .grasp,
-    )
+    let chosen = if other.rank() > best.rank() {
+        other
+    } else {
+        best
+    };
+    Some(chosen.grasp)
 }
 
 /// Turns of the frame about each of its axes tried when no plain reading is accepted, degrees.

@@ -240,7 +240,7 @@ struct Built {
 /// meshed: after the decimation (or before the sparse cloud's first mesh), at the density the
 /// mesh sees. Smoothing 10,000 points and then decimating them left meshes that lost most of
 /// their volume (a noisy 10,000-point sphere: -85 %), where the same points decimated and then
-/// smoothed give -0.5 %.
+/// smoothed give -0.2 %.
 fn build_mesh(
     clean: &PointCloud,
     noisy: bool,

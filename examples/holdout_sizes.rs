@@ -1,0 +1,96 @@
+//! The dev objects at the holdout's cloud sizes (issue 2): the dev set's clouds are smaller
+//! than the holdout's (full 10,000 points, sparse 800), so fresh clouds are drawn from each
+//! object's true mesh by the data README's recipes, three of each kind, and analysed:
+//! `full` (10,000 points with normals; volume within 3 % and centre of mass within 1 % of the
+//! diagonal), `noisy` (those points plus N(0, σ²) on every coordinate, σ = 0.5 % of the
+//! diagonal, and 2 % outliers in the bounding box enlarged by 25 % on every side; volume
+//! within 6 %) and `sparse` (800 points with normals; volume within 10 %).
+//!
+//! `cargo run --release --example holdout_sizes [full,noisy,sparse]`
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use graspd::geometry::{Point, PointCloud, Vector, bounding_box, surface_sample};
+use graspd::planner::{AnalyzeOptions, Cancel, analyze};
+use graspd::reconstruct::ReconstructOptions;
+use rand::seq::SliceRandom;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+/// Copies of each object, of each kind.
+const COPIES: u64 = 3;
+
+/// `full` with the noise and outliers of the data README's `noisy` clouds.
+fn noisy(full: &PointCloud, diagonal: f64, seed: u64) -> PointCloud {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let noise = Normal::new(0.0, 0.005 * diagonal).unwrap();
+    let mut points: Vec<Point> = full
+        .points()
+        .iter()
+        .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
+        .collect();
+    let (lo, hi) = bounding_box(full.points());
+    let (lo, extent) = (lo - (hi - lo) * 0.25, (hi - lo) * 1.5);
+    let outliers = (0.02 * full.len() as f64).round() as usize;
+    points.extend((0..outliers).map(|_| {
+        let uniform = Vector::from_fn(|_, _| rng.random::<f64>());
+        lo + extent.component_mul(&uniform)
+    }));
+    points.shuffle(&mut rng);
+    PointCloud::new(points, None).unwrap()
+}
+
+fn main() {
+    let kinds = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "full,noisy,sparse".to_string());
+    let options = AnalyzeOptions {
+        reconstruct: ReconstructOptions {
+            min_confidence: 0.0,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    for kind in kinds.split(',') {
+        let (mut errors, mut outside) = (Vec::new(), Vec::new());
+        for object in common::objects() {
+            let id = object["id"].as_str().unwrap();
+            let mesh = common::true_mesh(id);
+            let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
+            let volume = object["volume"].as_f64().unwrap();
+            let center_of_mass = common::point(&object["center_of_mass"]);
+            for copy in 0..COPIES {
+                let (cloud, bound) = match kind {
+                    "full" => (surface_sample(&mesh, 10_000, 100 + copy).unwrap(), 0.03),
+                    "noisy" => {
+                        let full = surface_sample(&mesh, 10_000, 200 + copy).unwrap();
+                        (noisy(&full, diagonal, copy), 0.06)
+                    }
+                    "sparse" => (surface_sample(&mesh, 800, 300 + copy).unwrap(), 0.10),
+                    _ => panic!("kinds are full, noisy and sparse"),
+                };
+                let (error, com) = match analyze(&cloud, &options, &Cancel::new()) {
+                    Ok(a) => (
+                        a.object.volume / volume - 1.0,
+                        (Point::from(a.object.center_of_mass) - center_of_mass).norm() / diagonal,
+                    ),
+                    Err(_) => (f64::NAN, f64::NAN),
+                };
+                let within = error.abs() <= bound && (kind != "full" || com <= 0.01);
+                if !within {
+                    outside.push(format!("{id}/{copy} {error:+.3}"));
+                }
+                errors.push(error.abs());
+            }
+        }
+        errors.sort_by(f64::total_cmp);
+        println!(
+            "{kind}: {} of {} outside; median volume error {:.4}; {outside:?}",
+            outside.len(),
+            errors.len(),
+            errors[errors.len() / 2]
+        );
+    }
+}
