@@ -152,9 +152,9 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
     // The issue asks for all within 6 %. The walls of the shape sorter and the servo horn are
     // 4 noise deviations thick (0.5 % of the object's size), the mug's and the differential
     // carrier's 8: their two sides' noise layers meet, and the smoothing merges them. On noisy
-    // copies drawn anew (the test below; six copies each: 155 of the other 156 within 6 %),
-    // the other objects keep their volume, but on this draw the bunny (+6.6 %) and the WSG-50
-    // body (-9.7 %) do not: held at the level reached, and the issue stays open on it.
+    // copies drawn anew (the test below, and six copies of each: 155 of the other 156 within
+    // 6 %) the other objects keep their volume, but on this draw the bunny (+6.6 %) and the
+    // WSG-50 body (-9.7 %) do not: held at the level reached, and the issue stays open on it.
     assert!(outside.len() <= 6, "{outside:?}");
 }
 
@@ -187,9 +187,9 @@ fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
     for object in common::objects() {
         let id = object["id"].as_str().unwrap();
         let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
-        let sparse = common::cloud(&format!("objects/{id}/full.ply"));
+        let dev_full = common::cloud(&format!("objects/{id}/full.ply"));
         let dense = surface_sample(&common::true_mesh(id), 10_000, 7).unwrap();
-        for (full, seed) in [(&sparse, 1000), (&dense, 1001)] {
+        for (full, seed) in [(&dev_full, 1000), (&dense, 1001)] {
             let n = full.len();
             let cloud = noisy_copy(full, diagonal, seed);
             let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new())
