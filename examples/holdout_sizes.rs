@@ -11,36 +11,12 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use graspd::geometry::{Point, PointCloud, Vector, bounding_box, surface_sample};
+use graspd::geometry::{Point, surface_sample};
 use graspd::planner::{AnalyzeOptions, Cancel, analyze};
 use graspd::reconstruct::ReconstructOptions;
-use rand::seq::SliceRandom;
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, Normal};
 
 /// Copies of each object, of each kind.
 const COPIES: u64 = 3;
-
-/// `full` with the noise and outliers of the data README's `noisy` clouds.
-fn noisy(full: &PointCloud, diagonal: f64, seed: u64) -> PointCloud {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let noise = Normal::new(0.0, 0.005 * diagonal).unwrap();
-    let mut points: Vec<Point> = full
-        .points()
-        .iter()
-        .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
-        .collect();
-    let (lo, hi) = bounding_box(full.points());
-    let (lo, extent) = (lo - (hi - lo) * 0.25, (hi - lo) * 1.5);
-    let outliers = (0.02 * full.len() as f64).round() as usize;
-    points.extend((0..outliers).map(|_| {
-        let uniform = Vector::from_fn(|_, _| rng.random::<f64>());
-        lo + extent.component_mul(&uniform)
-    }));
-    points.shuffle(&mut rng);
-    PointCloud::new(points, None).unwrap()
-}
 
 fn main() {
     let kinds = std::env::args()
@@ -66,7 +42,7 @@ fn main() {
                     "full" => (surface_sample(&mesh, 10_000, 100 + copy).unwrap(), 0.03),
                     "noisy" => {
                         let full = surface_sample(&mesh, 10_000, 200 + copy).unwrap();
-                        (noisy(&full, diagonal, copy), 0.06)
+                        (common::noisy_copy(&full, diagonal, copy), 0.06)
                     }
                     "sparse" => (surface_sample(&mesh, 800, 300 + copy).unwrap(), 0.10),
                     _ => panic!("kinds are full, noisy and sparse"),

@@ -6,15 +6,11 @@ mod common;
 use std::collections::BTreeSet;
 
 use graspd::geometry::{
-    MassProperties, NormalHullOptions, Point, PointCloud, Vector, convex_hull_with_sources,
-    normal_hull, surface_sample,
+    MassProperties, NormalHullOptions, Point, Vector, convex_hull_with_sources, normal_hull,
+    surface_sample,
 };
 use graspd::planner::{Analysis, AnalyzeOptions, Cancel, analyze};
 use graspd::reconstruct::ReconstructOptions;
-use rand::seq::SliceRandom;
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, Normal};
 use serde_json::Value;
 
 /// One object's measures against the truth.
@@ -158,25 +154,6 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
     assert!(outside.len() <= 6, "{outside:?}");
 }
 
-/// A noisy copy of `full` drawn by the recipe of the data set's README: N(0, σ²) on every
-/// coordinate, σ = 0.005 × `diagonal`, and round(0.02 N) outliers uniform in the bounding box
-/// enlarged by 25 % of its extent on every side, shuffled.
-fn noisy_copy(full: &PointCloud, diagonal: f64, seed: u64) -> PointCloud {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let noise = Normal::new(0.0, 0.005 * diagonal).unwrap();
-    let mut jitter = |p: &Point| p + Vector::from_fn(|_, _| noise.sample(&mut rng));
-    let mut points: Vec<Point> = full.points().iter().map(&mut jitter).collect();
-    let (lo, hi) = graspd::geometry::bounding_box(full.points());
-    let (lo, extent) = (lo - (hi - lo) * 0.25, (hi - lo) * 1.5);
-    let outliers = (0.02 * full.len() as f64).round() as usize;
-    points.extend((0..outliers).map(|_| {
-        let uniform = Vector::from_fn(|_, _| rng.random::<f64>());
-        lo + extent.component_mul(&uniform)
-    }));
-    points.shuffle(&mut rng);
-    PointCloud::new(points, None).unwrap()
-}
-
 #[test]
 fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
     // The method, not the one noisy draw of the dev set: two more noisy copies of every
@@ -191,7 +168,7 @@ fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
         let dense = surface_sample(&common::true_mesh(id), 10_000, 7).unwrap();
         for (full, seed) in [(&dev_full, 1000), (&dense, 1001)] {
             let n = full.len();
-            let cloud = noisy_copy(full, diagonal, seed);
+            let cloud = common::noisy_copy(full, diagonal, seed);
             let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new())
                 .unwrap_or_else(|e| panic!("noisy copy of {n} points of {id}: {e}"));
             let row = Row::new(id, &analysis, object);

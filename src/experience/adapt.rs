@@ -55,8 +55,7 @@ const RESEAT_PASSES: usize = 3;
 /// costs 50–100 ms). `None` when no reading gives three distinct contacts.
 pub fn adapt(stored: &Experience, target: &AdaptTarget, options: &GraspOptions) -> Option<Grasp> {
     let mut scratch = Vec::new();
-    let need = acceptance(stored.quality, options.threshold);
-    let good = |j: &Judged| j.feasible && j.grasp.force_closure && j.grasp.quality >= need;
+    let good = |j: &Judged| accepted(&j.grasp, stored, options);
     let readings = target.frame.readings(target.moments);
     let best = best_reading(stored, &readings, target, options, &mut scratch)?;
     let best = reseat(best, target, options, &good, &mut scratch);

@@ -5,7 +5,11 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use graspd::geometry::{Point, TriMesh};
+use graspd::geometry::{Point, PointCloud, TriMesh, Vector, bounding_box};
+use rand::seq::SliceRandom;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
 use serde_json::Value;
 
 /// `tests/data`, wherever the checkout is.
@@ -68,4 +72,23 @@ pub fn true_mesh(id: &str) -> TriMesh {
 pub fn cloud(relative: &str) -> graspd::geometry::PointCloud {
     let path = data_dir().join(relative);
     graspd::io::read_cloud_file(&path, None).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A noisy copy of `full` drawn by the recipe of the data set's README: N(0, σ²) on every
+/// coordinate, σ = 0.005 × `diagonal`, and round(0.02 N) outliers uniform in the bounding box
+/// enlarged by 25 % of its extent on every side, shuffled.
+pub fn noisy_copy(full: &PointCloud, diagonal: f64, seed: u64) -> PointCloud {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let noise = Normal::new(0.0, 0.005 * diagonal).unwrap();
+    let mut jitter = |p: &Point| p + Vector::from_fn(|_, _| noise.sample(&mut rng));
+    let mut points: Vec<Point> = full.points().iter().map(&mut jitter).collect();
+    let (lo, hi) = bounding_box(full.points());
+    let (lo, extent) = (lo - (hi - lo) * 0.25, (hi - lo) * 1.5);
+    let outliers = (0.02 * full.len() as f64).round() as usize;
+    points.extend((0..outliers).map(|_| {
+        let uniform = Vector::from_fn(|_, _| rng.random::<f64>());
+        lo + extent.component_mul(&uniform)
+    }));
+    points.shuffle(&mut rng);
+    PointCloud::new(points, None).unwrap()
 }
