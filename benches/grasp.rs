@@ -11,7 +11,8 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use graspd::geometry::{MassProperties, TriMesh};
 use graspd::grasp::{
-    GraspOptions, HandKind, ObjectFrame, SurfaceRays, plan_grasp, sample_triplet, score_contacts,
+    ContactSurface, GraspOptions, HandKind, ObjectFrame, SurfaceRays, plan_grasp, sample_triplet,
+    score_contacts,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -21,18 +22,21 @@ fn scored_triplet(c: &mut Criterion) {
         let mesh = common::true_mesh(id);
         let frame = ObjectFrame::of(&mesh).unwrap();
         let rays = SurfaceRays::new(&mesh).unwrap();
+        let surface = ContactSurface::new(&mesh, &mesh);
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         let mut scratch = Vec::new();
         c.bench_function(&format!("scored_triplet/{id}"), |b| {
             b.iter(|| {
-                if let Ok(t) = sample_triplet(&mesh, &rays, 1.0, &mut rng, &mut scratch) {
+                if let Ok(t) = sample_triplet(&mesh, &rays, &surface, 1.0, &mut rng, &mut scratch) {
                     black_box(score_contacts(&t, &frame.center_of_mass, frame.rho, 1.0).unwrap());
                 }
             })
         });
         // eps_L1 alone, over a fixed set of 64 sampled triplets.
         let triplets: Vec<_> = (0..64)
-            .filter_map(|_| sample_triplet(&mesh, &rays, 1.0, &mut rng, &mut scratch).ok())
+            .filter_map(|_| {
+                sample_triplet(&mesh, &rays, &surface, 1.0, &mut rng, &mut scratch).ok()
+            })
             .collect();
         let mut k = 0;
         c.bench_function(&format!("eps_l1/{id}"), |b| {

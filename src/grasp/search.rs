@@ -20,6 +20,7 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
 use super::contact::Contact;
+use super::contact_surface::ContactSurface;
 use super::eps_l1::{Quality, score_unit_contacts};
 use super::error::GraspError;
 use super::grasp_plan::{Grasp, GraspPlan, HandConfig, SearchStats};
@@ -84,6 +85,10 @@ pub fn plan_grasp(
         (HandKind::Barrett, _) => Some(SurfaceRays::new(object.mesh)?),
     };
     let collision_rays = object_rays.as_ref().unwrap_or(&part_rays[0]);
+    let surfaces: Vec<ContactSurface> = parts
+        .iter()
+        .map(|p| ContactSurface::new(p, object.mesh))
+        .collect();
 
     let areas: Vec<Real> = parts.iter().map(|p| p.surface_area()).collect();
     let samples_per_part = share(options.samples, &areas);
@@ -100,6 +105,7 @@ pub fn plan_grasp(
         let contacts = sample_triplet(
             parts[part],
             &part_rays[part],
+            &surfaces[part],
             options.mu,
             &mut rng,
             &mut scratch,

@@ -1,6 +1,7 @@
 //! One contact triplet by Algorithm 1 of the paper (section IV-A, SPEC.md step 11).
 //!
-//! - finger 1 at the centre of a random triangle Δ_r (uniform over faces, as `rand(1, m)`);
+//! - finger 1 at the centre of a random triangle Δ_r (uniform over faces, as `rand(1, m)`,
+//!   among the faces a finger may touch: see [`ContactSurface`]);
 //! - ray r1 from it along −n(Δ_r) tilted by α ~ N(0, atan μ) about a random axis
 //!   perpendicular to the normal;
 //! - finger 2 where r1 leaves the surface;
@@ -26,6 +27,7 @@ use rand::Rng;
 use rand_distr::StandardNormal;
 
 use super::contact::Contact;
+use super::contact_surface::ContactSurface;
 use super::eps_l1::tangent_basis;
 use crate::geometry::{Crossing, SurfaceRays};
 use crate::geometry::{Point, Real, TriMesh, Vector};
@@ -41,18 +43,27 @@ pub enum SampleFailure {
     NoSecondFinger,
     /// The thumb ray found no outward crossing.
     NoThumb,
+    /// The part has no face a finger may touch.
+    NoSurface,
+    /// Finger 2 or the thumb landed on a cap or a long face.
+    Untouchable,
 }
 
-/// Samples one triplet on `mesh` (whose BVH is `rays`), finger 0 = thumb, then f1, f2, as
-/// the HTTP contract orders them.
+/// Samples one triplet on `mesh` (whose BVH is `rays`, whose touchable faces are `surface`),
+/// finger 0 = thumb, then f1, f2, as the HTTP contract orders them.
 pub fn sample_triplet<R: Rng>(
     mesh: &TriMesh,
     rays: &SurfaceRays,
+    surface: &ContactSurface,
     mu: Real,
     rng: &mut R,
     scratch: &mut Vec<Crossing>,
 ) -> Result<[Contact; 3], SampleFailure> {
-    let r = rng.random_range(0..mesh.faces.len());
+    let faces = surface.faces();
+    if faces.is_empty() {
+        return Err(SampleFailure::NoSurface);
+    }
+    let r = faces[rng.random_range(0..faces.len())] as usize;
     let n1 = mesh.face_normal(r);
     if n1 == Vector::zeros() {
         return Err(SampleFailure::DegenerateFace);
@@ -73,6 +84,9 @@ pub fn sample_triplet<R: Rng>(
     let exit2 = rays
         .last_exit(&f1, &d1, Some(r as u32), scratch)
         .ok_or(SampleFailure::NoSecondFinger)?;
+    if !surface.touchable(exit2.face) {
+        return Err(SampleFailure::Untouchable);
+    }
     let f2 = f1 + d1 * exit2.t;
 
     // r2 ⟂ f1f2 from the midpoint, uniform in direction around the segment.
@@ -86,6 +100,9 @@ pub fn sample_triplet<R: Rng>(
     let exit0 = rays
         .last_exit(&mid, &d2, None, scratch)
         .ok_or(SampleFailure::NoThumb)?;
+    if !surface.touchable(exit0.face) {
+        return Err(SampleFailure::Untouchable);
+    }
     let f0 = mid + d2 * exit0.t;
 
     Ok([
