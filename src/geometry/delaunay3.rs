@@ -1,11 +1,18 @@
 //! 3-D Delaunay tetrahedralization by incremental insertion (Bowyer–Watson), with Shewchuk's
 //! adaptive exact predicates (`robust`) so that near-degenerate input never breaks topology.
 //!
-//! Points are inserted along a Morton (Z-order) curve and located by a visibility walk from the
-//! last tetrahedron created, which makes each insertion touch only a few tetrahedra. Four far
-//! vertices of an enclosing tetrahedron are added first; every tetrahedron that uses one of
-//! them is reported as such, so callers can treat them as the outside.
+//! Points are inserted in a biased randomised order, Morton (Z-order) sorted within each
+//! round, and located by a visibility walk from the last tetrahedron created, which makes each
+//! insertion touch only a few tetrahedra. Four far vertices of an enclosing tetrahedron are
+//! added first; every tetrahedron that uses one of them is reported as such, so callers can
+//! treat them as the outside. The tetrahedra come out numbered by their vertices' places along
+//! the Morton curve: everything built on them (the labelling's and the manifold repair's
+//! choices between equals) then depends on the points alone, not on the order in which they
+//! were inserted or listed, and nearby tetrahedra have nearby numbers.
 
+use rand::SeedableRng;
+use rand::seq::SliceRandom;
+use rand_chacha::ChaCha8Rng;
 use robust::{Coord3D, insphere, orient3d};
 
 use super::{Point, Real};
@@ -49,12 +56,25 @@ impl Delaunay3 {
         if points.len() < 4 {
             return Err(DelaunayError::TooFewPoints);
         }
+        let keys = morton_keys(points);
+        Self::inserted_in(
+            points,
+            &insertion_order(&keys),
+            &morton_ranks(points, &keys),
+        )
+    }
+
+    /// Tetrahedralizes `points`, inserted in `order`, the tetrahedra numbered by `ranks`.
+    fn inserted_in(
+        points: &[Point],
+        order: &[usize],
+        ranks: &[u32],
+    ) -> Result<Self, DelaunayError> {
         let mut builder = Builder::new(points);
-        let order = morton_order(points);
-        for &i in &order {
+        for &i in order {
             builder.insert(i as u32);
         }
-        builder.finish()
+        builder.finish(ranks)
     }
 
     /// The number of input points (the enclosing vertices follow them in `points`).
@@ -82,25 +102,91 @@ pub(super) fn coord(p: &Point) -> Coord3D<Real> {
     }
 }
 
-/// The insertion order: Morton order of the points quantised on a 2^10 grid, for locality.
-fn morton_order(points: &[Point]) -> Vec<usize> {
+/// The Morton (Z-order) key of each point, quantised on a 2^10 grid over the bounding box.
+fn morton_keys(points: &[Point]) -> Vec<u32> {
     let (lo, hi) = super::point_cloud::bounding_box(points);
     let extent = (hi - lo).max().max(Real::MIN_POSITIVE);
     let spread = |x: u32| {
         // Spread the low 10 bits of x to every third bit.
-        let mut x = x as u64 & 0x3ff;
+        let mut x = x & 0x3ff;
         x = (x | (x << 16)) & 0x0300_00ff;
         x = (x | (x << 8)) & 0x0300_f00f;
         x = (x | (x << 4)) & 0x030c_30c3;
         (x | (x << 2)) & 0x0924_9249
     };
-    let key = |p: &Point| {
-        let q = (p - lo) / extent * 1023.0;
-        spread(q.x as u32) | (spread(q.y as u32) << 1) | (spread(q.z as u32) << 2)
-    };
+    points
+        .iter()
+        .map(|p| {
+            let q = (p - lo) / extent * 1023.0;
+            spread(q.x as u32) | (spread(q.y as u32) << 1) | (spread(q.z as u32) << 2)
+        })
+        .collect()
+}
+
+/// Each point's place along the Morton curve, points in one grid cell ordered by their
+/// coordinates: the same for the same points in any order, and close for nearby points.
+/// The four enclosing vertices come last.
+fn morton_ranks(points: &[Point], keys: &[u32]) -> Vec<u32> {
     let mut order: Vec<usize> = (0..points.len()).collect();
-    order.sort_by_cached_key(|&i| key(&points[i]));
+    order.sort_unstable_by(|&i, &j| {
+        let coordinates = |k: usize| [points[k].x, points[k].y, points[k].z];
+        keys[i].cmp(&keys[j]).then_with(|| {
+            let (a, b) = (coordinates(i), coordinates(j));
+            (0..3)
+                .map(|c| a[c].total_cmp(&b[c]))
+                .find(|o| o.is_ne())
+                .unwrap_or(std::cmp::Ordering::Equal)
+        })
+    });
+    let mut ranks = vec![0; points.len() + 4];
+    for (rank, &i) in order.iter().enumerate() {
+        ranks[i] = rank as u32;
+    }
+    for k in 0..4 {
+        ranks[points.len() + k] = (points.len() + k) as u32;
+    }
+    ranks
+}
+
+/// Rounds of a biased randomised insertion order smaller than this are merged into the first.
+const FIRST_ROUND: usize = 64;
+
+/// The insertion order: a biased randomised insertion order (Amenta, Choi and Rote, 2003).
+/// The points are shuffled (with a fixed seed) and split into rounds that double in size, the
+/// last holding half of them; each round is in Morton order (`keys`), for locality. Every
+/// round lands in tetrahedra that the earlier ones, spread over the whole object, have
+/// already made small: a single Morton sweep along a surface keeps inserting beyond the
+/// frontier of what is built, where the tetrahedra are long and every insertion destroys many
+/// (the duck's 2,000 samples: 29 tetrahedra destroyed per insertion → 18, 12.5 → 8.5 ms).
+fn insertion_order(keys: &[u32]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..keys.len()).collect();
+    order.shuffle(&mut ChaCha8Rng::seed_from_u64(0));
+    let mut end = order.len();
+    while end > 0 {
+        let start = if end > FIRST_ROUND { end / 2 } else { 0 };
+        order[start..end].sort_by_key(|&i| keys[i]);
+        end = start;
+    }
     order
+}
+
+/// `tet` with its vertices in ascending order of `ranks`, but for an odd permutation, which
+/// would reverse its orientation, the last two swapped; each neighbour stays opposite its
+/// vertex.
+fn canonical(tet: Tet, ranks: &[u32]) -> Tet {
+    let mut local = [0, 1, 2, 3];
+    local.sort_unstable_by_key(|&i| ranks[tet.vertices[i] as usize]);
+    let inversions = (0..4)
+        .flat_map(|i| (i + 1..4).map(move |j| (i, j)))
+        .filter(|&(i, j)| local[i] > local[j])
+        .count();
+    if inversions % 2 == 1 {
+        local.swap(2, 3);
+    }
+    Tet {
+        vertices: local.map(|i| tet.vertices[i]),
+        neighbors: local.map(|i| tet.neighbors[i]),
+    }
 }
 
 /// `OTHER_TWO[i][j]`: the two local vertex indices of a tetrahedron other than `i` and `j`.
@@ -384,16 +470,26 @@ impl Builder {
         }
     }
 
-    fn finish(self) -> Result<Delaunay3, DelaunayError> {
-        // Compact: renumber live tetrahedra densely.
-        let mut index = vec![NO_TET; self.tets.len()];
-        let mut tets = Vec::with_capacity(self.tets.len());
+    /// The tetrahedralization, its live tetrahedra numbered in the order of their vertices'
+    /// `ranks`, each with its vertices in ascending order of rank (but for the last two when
+    /// that would turn it inside out): the result then depends on the points alone, not on the
+    /// order of insertion.
+    fn finish(self, ranks: &[u32]) -> Result<Delaunay3, DelaunayError> {
+        let mut live: Vec<(Tet, u32)> = Vec::with_capacity(self.tets.len());
         for (t, tet) in self.tets.iter().enumerate() {
             if self.alive[t] {
-                index[t] = tets.len() as u32;
-                tets.push(*tet);
+                live.push((canonical(*tet, ranks), t as u32));
             }
         }
+        live.sort_unstable_by_key(|(tet, _)| {
+            let [a, b, c, d] = tet.vertices.map(|v| u128::from(ranks[v as usize]));
+            a << 96 | b << 64 | c << 32 | d
+        });
+        let mut index = vec![NO_TET; self.tets.len()];
+        for (new, &(_, old)) in live.iter().enumerate() {
+            index[old as usize] = new as u32;
+        }
+        let mut tets: Vec<Tet> = live.into_iter().map(|(tet, _)| tet).collect();
         for tet in &mut tets {
             for n in &mut tet.neighbors {
                 if *n != NO_TET {
@@ -482,6 +578,42 @@ pub(super) mod tests {
         assert_delaunay(&d);
         // Euler: the volume of all tetrahedra is the volume of the enclosing tetrahedron.
         assert!(d.tets.len() > 300);
+    }
+
+    #[test]
+    fn the_tetrahedra_do_not_depend_on_the_insertion_order() {
+        let points = random_points(500, 3);
+        let ranks = morton_ranks(&points, &morton_keys(&points));
+        let shuffled = Delaunay3::new(&points).unwrap();
+        let forwards: Vec<usize> = (0..500).collect();
+        let backwards: Vec<usize> = (0..500).rev().collect();
+        let in_input_order = Delaunay3::inserted_in(&points, &forwards, &ranks).unwrap();
+        let reversed = Delaunay3::inserted_in(&points, &backwards, &ranks).unwrap();
+        assert_eq!(shuffled.tets, in_input_order.tets);
+        assert_eq!(shuffled.tets, reversed.tets);
+    }
+
+    #[test]
+    fn the_same_points_listed_in_another_order_give_the_same_tetrahedra() {
+        let points = random_points(500, 4);
+        let listed: Vec<usize> = (0..500).map(|i| (i * 7 + 3) % 500).collect();
+        let relisted: Vec<Point> = listed.iter().map(|&i| points[i]).collect();
+        let d = Delaunay3::new(&points).unwrap();
+        let e = Delaunay3::new(&relisted).unwrap();
+        // Vertex v of `e` is point listed[v] of `d` (the enclosing vertices stay last).
+        let back = |v: u32| match listed.get(v as usize) {
+            Some(&i) => i as u32,
+            None => v,
+        };
+        let mapped: Vec<Tet> = e
+            .tets
+            .iter()
+            .map(|t| Tet {
+                vertices: t.vertices.map(back),
+                neighbors: t.neighbors,
+            })
+            .collect();
+        assert_eq!(d.tets, mapped);
     }
 
     #[test]
