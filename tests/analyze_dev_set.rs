@@ -147,11 +147,10 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
     assert!(rows.iter().all(|r| r.closed));
     // The issue asks for all within 6 %. The walls of the shape sorter and the servo horn are
     // 4 noise deviations thick (0.5 % of the object's size), the mug's and the differential
-    // carrier's 8: their two sides' noise layers meet, and the smoothing merges them. On noisy
-    // copies drawn anew (the test below, and six copies of each: 155 of the other 156 within
-    // 6 %) the other objects keep their volume, but on this draw the bunny (+6.6 %) and the
-    // WSG-50 body (-9.7 %) do not: held at the level reached, and the issue stays open on it.
-    assert!(outside.len() <= 6, "{outside:?}");
+    // carrier's 8: their two sides' noise layers meet, and the smoothing merges them. Every
+    // other object is within 6 % (as on the noisy copies drawn anew, below): held there, and
+    // the issue stays open on the four.
+    assert!(outside.len() <= 4, "{outside:?}");
 }
 
 #[test]
@@ -187,7 +186,7 @@ fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
     // Outside: both copies of the four objects whose walls are 4–8 noise deviations thick
     // (mug, shape sorter, differential carrier, servo horn; see the test above).
     assert!(outside.len() <= 8, "{outside:?}");
-    assert!(median_error <= 0.03);
+    assert!(median_error <= 0.025);
 }
 
 #[test]

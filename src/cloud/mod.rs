@@ -5,11 +5,13 @@
 mod decimate;
 mod denoise;
 mod interpolate;
+mod orient;
 mod random_reduction;
 mod smooth;
 
 pub use decimate::{DecimateOptions, decimate};
 pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
 pub use interpolate::{InterpolateOptions, interpolate};
+pub use orient::oriented_normals;
 pub use random_reduction::random_reduction;
 pub use smooth::{SmoothOptions, is_noisy, noise_probe, smooth};

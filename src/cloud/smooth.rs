@@ -82,14 +82,14 @@ fn neighbourhood(
 
 /// The principal frame of a neighbourhood: its centroid, and the eigenvalues (ascending) and
 /// unit eigenvectors of its scatter matrix; the first axis is the normal of the fitted plane.
-struct PrincipalFrame {
+pub(super) struct PrincipalFrame {
     centroid: Point,
     scatter: [Real; 3],
-    axes: [Vector; 3],
+    pub(super) axes: [Vector; 3],
 }
 
 impl PrincipalFrame {
-    fn of(neighbours: &[Point]) -> Self {
+    pub(super) fn of(neighbours: &[Point]) -> Self {
         let centroid =
             neighbours.iter().fold(Vector::zeros(), |s, q| s + q.coords) / neighbours.len() as Real;
         let scatter = neighbours.iter().fold(Matrix3::zeros(), |c, q| {

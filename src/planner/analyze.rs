@@ -5,7 +5,7 @@ use serde::Serialize;
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
     DecimateOptions, DenoiseOptions, InterpolateOptions, SmoothOptions, decimate, denoise,
-    interpolate, is_noisy, long_face_vertices, random_reduction, smooth,
+    interpolate, is_noisy, long_face_vertices, oriented_normals, random_reduction, smooth,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
@@ -282,6 +282,19 @@ fn build_mesh(
     cancel.check()?;
 
     let mut built = timings.time("mesh", || reconstruct(&samples, &options.reconstruct))?;
+    // A noisy cloud without normals: mesh it again, guided by normals oriented by this mesh.
+    let samples = match noisy && samples.normals().is_none() {
+        true => {
+            let normals = timings.time("mesh", || {
+                oriented_normals(&samples, &built.mesh, &built.vertex_source)
+            });
+            let guided = PointCloud::new(samples.points().to_vec(), Some(normals))
+                .map_err(|_| PlanError::Mesh(ReconstructError::NoSurface))?;
+            built = timings.time("mesh", || reconstruct(&guided, &options.reconstruct))?;
+            guided
+        }
+        false => samples,
+    };
     // Paper II-A: points that only long faces reach are residual noise; drop them and re-close.
     let spikes = long_face_vertices(&built.mesh);
     let samples = if spikes.is_empty() {
