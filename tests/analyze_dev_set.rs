@@ -199,11 +199,11 @@ fn sparse_clouds_give_closed_meshes_within_ten_percent() {
         .collect();
     eprintln!("sparse outside the bounds: {outside:?}");
     assert!(rows.iter().all(|r| r.closed));
-    // The shape sorter and the servo horn: the interpolation round inflates their thin walls
-    // (+14 %, +18 %). The bunny misses by a hair (-10.1 %), on this draw: on three 800-point
-    // samples of each mesh (`cargo run --release --example holdout_sizes`) the other objects
-    // are within 10 % on 82 of 84.
-    assert!(outside.len() <= 3, "{outside:?}");
+    // The servo horn: the interpolation round inflates its thin walls (+12 %). On three
+    // 800-point samples of each mesh (`cargo run --release --example holdout_sizes`) the shape
+    // sorter's walls swell past 10 % on two of three, and random_946 loses 22 % on one; the
+    // other objects are within 10 % on all 81.
+    assert!(outside.len() <= 1, "{outside:?}");
 }
 
 #[test]
@@ -293,11 +293,11 @@ fn rescans_scale_the_volume_by_the_cube_and_follow_the_rotation() {
     }
     // Thin walls at 1,500 points without normals (the shape sorter's, the differential
     // carrier's, the servo horn's) are partly bridged by the crust: their rescans swell by
-    // 8–44 % or shift their centre of mass. Held at the level reached (8 of the 60 rescans):
+    // 9–16 % or shift their centre of mass. Held at the level reached (7 of the 60 rescans):
     // every other rescan is within both bounds.
     let rescans_off: BTreeSet<&str> = off.iter().filter_map(|o| o.split(' ').next()).collect();
     eprintln!("rescans off: {} {off:?}", rescans_off.len());
-    assert!(rescans_off.len() <= 8, "{off:?}");
+    assert!(rescans_off.len() <= 7, "{off:?}");
     eprintln!(
         "rescans: worst volume deviation from s³ {worst_volume:.4}, worst centre of mass {worst_com:.4} of the diagonal"
     );

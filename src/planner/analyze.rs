@@ -265,7 +265,11 @@ fn build_mesh(
         let rough = timings.time("mesh", || reconstruct(&measured, &rough_options))?;
         cancel.check()?;
         let dense = timings.time("interpolate", || {
-            interpolate(&rough.mesh, &options.interpolate)
+            // The rough mesh's vertices are measured points: their own normals, where measured.
+            let normals: Option<Vec<_>> = measured
+                .normals()
+                .map(|n| rough.vertex_source.iter().map(|&i| n[i as usize]).collect());
+            interpolate(&rough.mesh, normals.as_deref(), &options.interpolate)
         });
         let dense = dense.ok_or(PlanError::TooFewPoints {
             found: clean.len(),
