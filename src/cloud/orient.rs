@@ -5,7 +5,7 @@
 //! balls, then take whole regions of the solid for outside: the noisy dev gripper body lost
 //! 9 % of its volume to such a tunnel, and the bunny gained 7 % in webs between its parts.
 //! Given oriented normals, the labelling also weighs each tetrahedron against its corners'
-//! tangent planes (as for a cloud with normals), and both come within 2 %.
+//! tangent planes (as for a cloud with normals), and they come out at -2.7 % and -0.9 %.
 //!
 //! The normals: the principal axis of least spread of each point's 16 nearest neighbours,
 //! oriented consistently along a maximum spanning tree of the neighbour graph weighted by

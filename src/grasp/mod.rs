@@ -25,7 +25,7 @@ pub use barrett::{
     BarrettPose, PALM_DISTANCE_AT_ZERO, PALM_DISTANCE_SLOPE, barrett_pose, circumcircle,
 };
 pub use contact::Contact;
-pub use contact_surface::{ContactSurface, LONG_FACE_FACTOR};
+pub use contact_surface::ContactSurface;
 pub(crate) use eps_l1::score_unit_contacts;
 pub use eps_l1::{
     CONE_EDGES, Quality, eps_of_wrenches, push_primitive_wrenches, score_contacts, tangent_basis,

@@ -234,7 +234,9 @@ struct Built {
 
 /// Steps 4–6 on the cleaned cloud: decimation to n ± 5 % with eq. (1) on `hull_area`, the
 /// area of the cloud's hull (after meshing and interpolating a sparse cloud, paper II-B2),
-/// the smoothing of a noisy cloud, the mesh, and its re-closing without long-face spikes.
+/// the smoothing of a noisy cloud, the mesh (twice for a noisy cloud without normals: the
+/// second guided by normals oriented against the first, see [`oriented_normals`]), and its
+/// re-closing without long-face spikes.
 ///
 /// A `noisy` cloud (told by the cleaned cloud, at its own density) is smoothed where it is
 /// meshed: after the decimation (or before the sparse cloud's first mesh), at the density the
