@@ -9,8 +9,8 @@
 //! surface near the vertex is a single disc. Every defect is repaired by flipping the smaller
 //! groups — whichever of filling (outside → inside) and carving (inside → outside) flips fewer
 //! tetrahedra — and the repair is repeated at the vertices of the flipped tetrahedra. Stray
-//! pieces are removed first: inside components other than the largest, and outside cavities
-//! sealed off from the shield.
+//! pieces are removed first: inside components much smaller than the largest, and outside
+//! cavities sealed off from the shield.
 
 use std::collections::VecDeque;
 
@@ -22,6 +22,11 @@ use crate::geometry::{Delaunay3, NO_TET};
 /// neighbours that undo each other's repair (one carves what the other fills, over and over)
 /// from using up the fills of every other vertex, which would then be carved instead.
 const MAX_FILLS_PER_VERTEX: u8 = 4;
+/// Inside components smaller than this fraction of the largest are stray pieces and removed;
+/// larger ones are kept. An object of two lumps whose neck the sampling does not resolve is
+/// then two solids, not one lump (an 800-point sample of the dev random_946, a union of convex
+/// pieces, lost a fifth of its volume and 28 % of its points to keeping the largest only).
+const MIN_SOLID_FRACTION: f64 = 0.1;
 /// Rounds of mixed repair before carving only, and the limit on all rounds.
 const MIXED_ROUNDS: usize = 6;
 const MAX_ROUNDS: usize = 64;
@@ -187,7 +192,8 @@ fn groups(
     result
 }
 
-/// Keeps only the largest face-connected inside component (by volume), and, with
+/// Keeps the largest face-connected inside component (by volume) and those of at least
+/// [`MIN_SOLID_FRACTION`] of its volume, and, with
 /// `fill_bubbles`, fills outside cavities that the shield cannot reach (bubbles in the solid).
 /// Returns the tetrahedra it flipped.
 fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label], fill_bubbles: bool) -> Vec<u32> {
@@ -203,11 +209,11 @@ fn keep_largest_solid(delaunay: &Delaunay3, labels: &mut [Label], fill_bubbles: 
             })
             .sum()
     };
-    if let Some(largest) = (0..components.len())
-        .max_by(|&i, &j| volume(&components[i]).total_cmp(&volume(&components[j])))
+    let volumes: Vec<f64> = components.iter().map(volume).collect();
+    if let Some(largest) = (0..components.len()).max_by(|&i, &j| volumes[i].total_cmp(&volumes[j]))
     {
         for (i, group) in components.iter().enumerate() {
-            if i != largest {
+            if i != largest && volumes[i] < MIN_SOLID_FRACTION * volumes[largest] {
                 for &t in group {
                     labels[t as usize].side = Side::Outside;
                 }

@@ -122,3 +122,37 @@ pub fn reconstruct(
         labelling_ms,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, UnitSphere};
+
+    use super::*;
+    use crate::geometry::{MassProperties, Point, Vector};
+
+    #[test]
+    fn two_separate_solids_are_both_kept() {
+        // Spheres of radius 1 and 0.7, 3 apart, sampled with normals.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let (mut points, mut normals) = (Vec::new(), Vec::new());
+        for (centre, radius, n) in [(0.0, 1.0, 1500), (3.0, 0.7, 750)] {
+            for _ in 0..n {
+                let [x, y, z]: [f64; 3] = UnitSphere.sample(&mut rng);
+                let normal = Vector::new(x, y, z);
+                points.push(Point::new(centre, 0.0, 0.0) + normal * radius);
+                normals.push(normal);
+            }
+        }
+        let cloud = PointCloud::new(points, Some(normals)).unwrap();
+        let built = reconstruct(&cloud, &ReconstructOptions::default()).unwrap();
+        assert!(built.mesh.topology().is_closed_manifold());
+        let volume = MassProperties::of(&built.mesh).unwrap().volume;
+        let truth = 4.0 / 3.0 * std::f64::consts::PI * (1.0 + 0.7_f64.powi(3));
+        assert!(
+            (volume / truth - 1.0).abs() < 0.05,
+            "{volume} against {truth}"
+        );
+        assert!(built.confidence > 0.99);
+    }
+}
