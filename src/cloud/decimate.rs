@@ -74,10 +74,13 @@ pub fn decimate(cloud: &PointCloud, hull_area: Real, options: &DecimateOptions) 
 }
 
 /// One pass of the filter: visit points in order; each point not yet removed is kept and
-/// removes its neighbours within `rad`.
+/// removes its neighbours within `rad` (with normals, those facing its way: 10,000-point
+/// samples of the dev servo horn, a plate with holes, swelled by 5–9 % when its rims and the
+/// far sides of its walls were thinned away with the rest).
 fn filter(cloud: &PointCloud, tree: &kiddo::ImmutableKdTree<f64, 3>, rad: Real) -> Vec<usize> {
     let mut removed = vec![false; cloud.len()];
     let mut kept = Vec::new();
+    let normals = cloud.normals();
     for (i, p) in cloud.points().iter().enumerate() {
         if removed[i] {
             continue;
@@ -89,7 +92,10 @@ fn filter(cloud: &PointCloud, tree: &kiddo::ImmutableKdTree<f64, 3>, rad: Real) 
             .unsorted()
             .execute();
         for neighbour in neighbours {
-            removed[neighbour.item as usize] = true;
+            let j = neighbour.item as usize;
+            // A neighbour facing more than 90° away is on the far side of a wall thinner than
+            // `rad`, or across an edge sharper than a right angle: the surface there needs it.
+            removed[j] |= normals.is_none_or(|n| n[i].dot(&n[j]) > 0.0);
         }
     }
     kept
