@@ -115,4 +115,32 @@ mod tests {
         let out = decimate(&cloud, 2.0 * 1.99 * 1.99, &DecimateOptions::default());
         assert!((1900..=2100).contains(&out.len()), "{}", out.len());
     }
+
+    #[test]
+    fn both_sides_of_a_wall_thinner_than_the_radius_are_kept() {
+        // A 2 × 2 plate 0.01 thick (the radius is about 0.03), 5,000 points on each face.
+        let mut points = Vec::new();
+        let mut normals = Vec::new();
+        for (z, nz) in [(0.0, -1.0), (0.01, 1.0)] {
+            for i in 0..5000 {
+                // Jittered, as a scan is: a regular grid thins in jumps.
+                let jitter = ((i * 7919 % 1000) as Real / 1000.0 - 0.5) * 0.02;
+                let (x, y) = (
+                    (i % 71) as Real * 0.028 + jitter,
+                    (i / 71) as Real * 0.028 - jitter,
+                );
+                points.push(Point::new(x, y, z));
+                normals.push(crate::geometry::Vector::new(0.0, 0.0, nz));
+            }
+        }
+        let cloud = PointCloud::new(points, Some(normals)).unwrap();
+        let out = decimate(&cloud, 8.0, &DecimateOptions::default());
+        let top = out.points().iter().filter(|p| p.z > 0.005).count();
+        assert!((1900..=2100).contains(&out.len()), "{}", out.len());
+        assert!(
+            (900..=1100).contains(&top),
+            "{top} of {} on the top face",
+            out.len()
+        );
+    }
 }
