@@ -22,7 +22,7 @@ fn scored_triplet(c: &mut Criterion) {
         let mesh = common::true_mesh(id);
         let frame = ObjectFrame::of(&mesh).unwrap();
         let rays = SurfaceRays::new(&mesh).unwrap();
-        let surface = ContactSurface::new(&mesh, &mesh);
+        let surface = ContactSurface::of_parts(&[&mesh], &mesh).remove(0);
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         let mut scratch = Vec::new();
         c.bench_function(&format!("scored_triplet/{id}"), |b| {

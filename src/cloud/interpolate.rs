@@ -40,7 +40,7 @@ pub fn interpolate(
 ) -> Option<PointCloud> {
     let normals = match normals {
         Some(n) if n.len() == mesh.vertices.len() => n.to_vec(),
-        _ => vertex_normals(mesh),
+        _ => mesh.vertex_normals(),
     };
     let mut surface = (mesh.clone(), normals);
     while surface.0.vertices.len() <= options.target && !surface.0.faces.is_empty() {
@@ -57,21 +57,6 @@ pub fn interpolate(
         .collect();
     let (mesh, normals) = subdivide(&mesh, &normals, |f| long[f]);
     PointCloud::new(mesh.vertices, Some(normals)).ok()
-}
-
-/// Each vertex's unit normal: the sum of its faces' area-weighted normals.
-fn vertex_normals(mesh: &TriMesh) -> Vec<Vector> {
-    let mut normals = vec![Vector::zeros(); mesh.vertices.len()];
-    for (f, face) in mesh.faces.iter().enumerate() {
-        let n = mesh.face_normal_scaled(f);
-        for &v in face {
-            normals[v as usize] += n;
-        }
-    }
-    normals
-        .into_iter()
-        .map(|n| n.try_normalize(0.0).unwrap_or_default())
-        .collect()
 }
 
 /// The midpoint of the cubic from `a` to `b` whose tangents at the ends lie in the planes

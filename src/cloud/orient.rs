@@ -27,7 +27,7 @@ use super::smooth::PrincipalFrame;
 
 /// Neighbours whose principal frame gives a point's axis (the smoothing's 16).
 const NEIGHBOURS: usize = 16;
-/// Neighbours linked in the graph the orientation spreads over.
+/// Neighbours linked in the graph the orientation spreads over (the nearest of the above).
 const LINKS: usize = 10;
 /// Axes less parallel than this (|cos|, 60°) are not linked.
 const MIN_PARALLEL: Real = 0.5;
@@ -44,30 +44,34 @@ const MIN_MAJORITY: Real = 0.5;
 pub fn oriented_normals(cloud: &PointCloud, mesh: &TriMesh, vertex_source: &[u32]) -> Vec<Vector> {
     let points = cloud.points();
     let tree = kd_tree(points);
-    let nearest = |i: usize, k: usize| {
-        let p = points[i];
-        let k = NonZero::new(k.min(points.len())).unwrap_or(NonZero::<usize>::MIN);
-        tree.query(&[p.x, p.y, p.z])
-            .nearest_n::<SquaredEuclidean<f64>>(k)
-            .execute()
-    };
-    let axes: Vec<Vector> = (0..points.len())
-        .map(|i| {
-            let neighbours: Vec<_> = nearest(i, NEIGHBOURS)
+    let k = NonZero::new(NEIGHBOURS.min(points.len())).unwrap_or(NonZero::<usize>::MIN);
+    // Each point's neighbours, nearest first (itself among them): all of them give its axis,
+    // the nearest LINKS its links in the graph.
+    let nearest: Vec<Vec<u32>> = points
+        .iter()
+        .map(|p| {
+            tree.query(&[p.x, p.y, p.z])
+                .nearest_n::<SquaredEuclidean<f64>>(k)
+                .execute()
                 .iter()
-                .map(|n| points[n.item as usize])
-                .collect();
+                .map(|n| n.item)
+                .collect()
+        })
+        .collect();
+    let axes: Vec<Vector> = nearest
+        .iter()
+        .map(|around| {
+            let neighbours: Vec<_> = around.iter().map(|&j| points[j as usize]).collect();
             PrincipalFrame::of(&neighbours).axes[0]
         })
         .collect();
     // The symmetric neighbour graph.
-    let mut links: Vec<Vec<u32>> = (0..points.len())
-        .map(|i| {
-            nearest(i, LINKS + 1)
-                .iter()
-                .map(|n| n.item)
-                .filter(|&j| j as usize != i)
-                .collect()
+    let mut links: Vec<Vec<u32>> = nearest
+        .iter()
+        .enumerate()
+        .map(|(i, around)| {
+            let others = around.iter().filter(|&&j| j as usize != i);
+            others.take(LINKS).copied().collect()
         })
         .collect();
     for i in 0..links.len() {
@@ -79,14 +83,7 @@ pub fn oriented_normals(cloud: &PointCloud, mesh: &TriMesh, vertex_source: &[u32
         }
     }
 
-    // Each mesh vertex's normal (area-weighted), for the votes.
-    let mut vertex_normals = vec![Vector::zeros(); mesh.vertices.len()];
-    for (f, face) in mesh.faces.iter().enumerate() {
-        let n = mesh.face_normal_scaled(f);
-        for &v in face {
-            vertex_normals[v as usize] += n;
-        }
-    }
+    let vertex_normals = mesh.vertex_normals();
     let mut vote = vec![0.0; points.len()];
     for (v, &i) in vertex_source.iter().enumerate() {
         if let Some(slot) = vote.get_mut(i as usize) {

@@ -116,6 +116,22 @@ impl TriMesh {
             .unwrap_or_else(Vector::zeros)
     }
 
+    /// Each vertex's unit normal: the sum of its faces' area-weighted normals (zero where they
+    /// cancel).
+    pub fn vertex_normals(&self) -> Vec<Vector> {
+        let mut normals = vec![Vector::zeros(); self.vertices.len()];
+        for (f, face) in self.faces.iter().enumerate() {
+            let n = self.face_normal_scaled(f);
+            for &v in face {
+                normals[v as usize] += n;
+            }
+        }
+        normals
+            .into_iter()
+            .map(|n| n.try_normalize(0.0).unwrap_or_default())
+            .collect()
+    }
+
     /// The centroid of face `f`.
     pub fn face_center(&self, f: usize) -> Point {
         let [a, b, c] = self.triangle(f);

@@ -13,7 +13,7 @@
 
 use std::collections::HashSet;
 
-use crate::geometry::{Real, TriMesh};
+use crate::geometry::{Point, Real, TriMesh};
 
 /// Faces longer than this many times the object mesh's mean perimeter are not touched.
 pub const LONG_FACE_FACTOR: Real = 2.0;
@@ -28,31 +28,34 @@ pub struct ContactSurface {
 }
 
 impl ContactSurface {
-    /// The faces of `part`, a closed part of `object` (or `object` itself), that lie on the
-    /// object's surface and are not long.
+    /// The faces of each of `parts`, closed parts of `object` (or `object` itself), that lie
+    /// on the object's surface and are not long.
     ///
     /// A face lies on the object's surface when its three corners are vertices of `object`:
     /// a part keeps the object's vertices (bit for bit) and adds one centre per cap.
-    pub fn new(part: &TriMesh, object: &TriMesh) -> Self {
+    pub fn of_parts(parts: &[&TriMesh], object: &TriMesh) -> Vec<Self> {
         let longest = LONG_FACE_FACTOR * mean_perimeter(object);
-        let whole = std::ptr::eq(part, object);
-        let corners: HashSet<[u64; 3]> = match whole {
+        let whole = |part: &TriMesh| std::ptr::eq(part, object);
+        let corners: HashSet<[u64; 3]> = match parts.iter().all(|p| whole(p)) {
             true => HashSet::new(),
             false => object.vertices.iter().map(bits).collect(),
         };
-        let touchable: Vec<bool> = (0..part.faces.len())
-            .map(|f| {
-                let on_object = whole
-                    || part.faces[f]
-                        .iter()
-                        .all(|&v| corners.contains(&bits(&part.vertices[v as usize])));
-                on_object && part.face_perimeter(f) <= longest
-            })
-            .collect();
-        let faces = (0..part.faces.len() as u32)
-            .filter(|&f| touchable[f as usize])
-            .collect();
-        Self { touchable, faces }
+        let surface = |part: &TriMesh| {
+            let touchable: Vec<bool> = (0..part.faces.len())
+                .map(|f| {
+                    let on_object = whole(part)
+                        || part.faces[f]
+                            .iter()
+                            .all(|&v| corners.contains(&bits(&part.vertices[v as usize])));
+                    on_object && part.face_perimeter(f) <= longest
+                })
+                .collect();
+            let faces = (0..part.faces.len() as u32)
+                .filter(|&f| touchable[f as usize])
+                .collect();
+            Self { touchable, faces }
+        };
+        parts.iter().map(|p| surface(p)).collect()
     }
 
     /// May a finger touch face `f`?
@@ -66,7 +69,7 @@ impl ContactSurface {
     }
 }
 
-fn bits(p: &crate::geometry::Point) -> [u64; 3] {
+fn bits(p: &Point) -> [u64; 3] {
     [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()]
 }
 
@@ -80,7 +83,6 @@ fn mean_perimeter(mesh: &TriMesh) -> Real {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::Point;
     use crate::segment::close_part;
 
     #[test]
@@ -92,7 +94,7 @@ mod tests {
             .filter(|&f| object.face_center(f as usize).x < 1.0)
             .collect();
         let part = close_part(&object, &left);
-        let surface = ContactSurface::new(&part, &object);
+        let surface = &ContactSurface::of_parts(&[&part], &object)[0];
         assert!(part.faces.len() > left.len(), "the part has a cap");
         let caps = (0..part.faces.len() as u32).filter(|&f| !surface.touchable(f));
         assert_eq!(caps.count(), part.faces.len() - left.len());
@@ -113,7 +115,7 @@ mod tests {
         vertices.push(Point::new(30.0, 30.0, 0.0));
         faces.push([0, 21, 22]);
         let mesh = TriMesh::new(vertices, faces);
-        let surface = ContactSurface::new(&mesh, &mesh);
+        let surface = &ContactSurface::of_parts(&[&mesh], &mesh)[0];
         assert_eq!(surface.faces(), &(0..10).collect::<Vec<u32>>()[..]);
         assert!(!surface.touchable(10));
     }

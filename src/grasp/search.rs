@@ -85,10 +85,7 @@ pub fn plan_grasp(
         (HandKind::Barrett, _) => Some(SurfaceRays::new(object.mesh)?),
     };
     let collision_rays = object_rays.as_ref().unwrap_or(&part_rays[0]);
-    let surfaces: Vec<ContactSurface> = parts
-        .iter()
-        .map(|p| ContactSurface::new(p, object.mesh))
-        .collect();
+    let surfaces = ContactSurface::of_parts(parts, object.mesh);
 
     let areas: Vec<Real> = parts.iter().map(|p| p.surface_area()).collect();
     let samples_per_part = share(options.samples, &areas);
