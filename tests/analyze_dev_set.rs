@@ -6,8 +6,8 @@ mod common;
 use std::collections::BTreeSet;
 
 use graspd::geometry::{
-    MassProperties, NormalHullOptions, Point, Vector, convex_hull_with_sources, normal_hull,
-    surface_sample,
+    MassProperties, NormalHullOptions, Point, PointCloud, Vector, convex_hull_with_sources,
+    normal_hull, surface_sample,
 };
 use graspd::planner::{Analysis, AnalyzeOptions, Cancel, analyze};
 use graspd::reconstruct::ReconstructOptions;
@@ -130,6 +130,37 @@ fn full_clouds_give_closed_meshes_within_the_bounds() {
     let median_volume = median(rows.iter().map(|r| r.volume.abs()).collect());
     eprintln!("median volume error {median_volume:.4}");
     assert!(median_volume <= 0.015);
+}
+
+#[test]
+fn full_clouds_without_normals_keep_the_volume() {
+    // The full clouds as a scanner that estimates no normals gives them. Their normals are
+    // estimated (`cloud/orient.rs`); where a wall is thinner than the sampling, its faces are
+    // told apart by the points' tangent planes. Before that, the shape sorter, the
+    // differential carrier and the servo horn swelled by 10–14 %.
+    let mut outside = Vec::new();
+    let mut errors = Vec::new();
+    for object in common::objects() {
+        let id = object["id"].as_str().unwrap();
+        let full = common::cloud(&format!("objects/{id}/full.ply"));
+        let cloud = PointCloud::new(full.points().to_vec(), None).unwrap();
+        let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new())
+            .unwrap_or_else(|e| panic!("{id} without normals: {e}"));
+        let row = Row::new(id, &analysis, object);
+        assert!(row.closed, "{id}");
+        if row.volume.abs() > 0.03 {
+            outside.push(format!("{id} {:+.4}", row.volume));
+        }
+        errors.push(row.volume.abs());
+    }
+    let median_error = median(errors.clone());
+    let over_six = errors.iter().filter(|e| **e > 0.06).count();
+    eprintln!(
+        "full without normals: outside 3 %: {outside:?}; over 6 %: {over_six}; median volume error {median_error:.4}"
+    );
+    // The servo horn, a plate with holes 0.8 of the sampling thick, is still +8 %.
+    assert!(outside.len() <= 3 && over_six <= 1, "{outside:?}");
+    assert!(median_error <= 0.015);
 }
 
 #[test]
@@ -291,13 +322,13 @@ fn rescans_scale_the_volume_by_the_cube_and_follow_the_rotation() {
             }
         }
     }
-    // Thin walls at 1,500 points without normals (the shape sorter's, the differential
-    // carrier's, the servo horn's) are partly bridged by the crust: their rescans swell by
-    // 9–16 % or shift their centre of mass. Held at the level reached (7 of the 60 rescans):
-    // every other rescan is within both bounds.
+    // Every rescan within both bounds. The thin walls at 1,500 points without normals (the
+    // shape sorter's, the differential carrier's, the servo horn's) swelled 7 of them by
+    // 9–16 % before their faces were told apart by the points' tangent planes
+    // (`cloud/orient.rs`).
     let rescans_off: BTreeSet<&str> = off.iter().filter_map(|o| o.split(' ').next()).collect();
     eprintln!("rescans off: {} {off:?}", rescans_off.len());
-    assert!(rescans_off.len() <= 7, "{off:?}");
+    assert!(rescans_off.is_empty(), "{off:?}");
     eprintln!(
         "rescans: worst volume deviation from s³ {worst_volume:.4}, worst centre of mass {worst_com:.4} of the diagonal"
     );

@@ -4,9 +4,12 @@
 //! output has about the same spacing everywhere and all faces of the mesh are of similar
 //! size. The radius is adjusted until the output holds n ± 5 % points.
 
+use std::num::NonZero;
+
 use kiddo::SquaredEuclidean;
 
-use crate::geometry::{PointCloud, Real, kd_tree};
+use super::smooth::PrincipalFrame;
+use crate::geometry::{PointCloud, Real, Vector, kd_tree};
 
 /// Parameters of the decimation; the defaults are the paper's.
 #[derive(Debug, Clone, PartialEq)]
@@ -31,8 +34,14 @@ impl Default for DecimateOptions {
 
 /// Thins `cloud` to about `options.target` points of constant density. `hull_area` is the
 /// surface area of the cloud's convex hull, m². Clouds already within the tolerance of the
-/// target, or smaller, are returned whole.
-pub fn decimate(cloud: &PointCloud, hull_area: Real, options: &DecimateOptions) -> PointCloud {
+/// target, or smaller, are returned whole. A `noise_free` cloud without normals keeps the
+/// other faces of thin walls by its points' tangent planes (see [`filter`]).
+pub fn decimate(
+    cloud: &PointCloud,
+    hull_area: Real,
+    noise_free: bool,
+    options: &DecimateOptions,
+) -> PointCloud {
     let n = options.target as Real;
     let (low, high) = (
         (n * (1.0 - options.tolerance)).ceil() as usize,
@@ -49,8 +58,13 @@ pub fn decimate(cloud: &PointCloud, hull_area: Real, options: &DecimateOptions) 
     // The kept count falls as the radius grows: bracket the target, then bisect.
     let (mut too_small, mut too_large): (Option<Real>, Option<Real>) = (None, None);
     let mut best = Vec::new();
+    let mut facing = match cloud.normals() {
+        Some(normals) => Facing::Normals(normals),
+        None if noise_free => Facing::Planes(vec![None; cloud.len()]),
+        None => Facing::Unknown,
+    };
     for _ in 0..24 {
-        let kept = filter(cloud, &tree, rad);
+        let kept = filter(cloud, &tree, rad, &mut facing);
         if (low..=high).contains(&kept.len()) {
             return cloud.select(&kept);
         }
@@ -73,29 +87,69 @@ pub fn decimate(cloud: &PointCloud, hull_area: Real, options: &DecimateOptions) 
     cloud.select(&best)
 }
 
+/// Which neighbours of a kept point the surface still needs.
+enum Facing<'a> {
+    /// Those facing more than 90° away: on the far side of a wall thinner than the radius, or
+    /// across an edge sharper than a right angle (10,000-point samples of the dev servo horn,
+    /// a plate with holes, swelled by 5–9 % when its rims and the far sides of its walls were
+    /// thinned away with the rest).
+    Normals(&'a [Vector]),
+    /// Without normals, in a cloud whose points lie on the surface: those off the kept
+    /// point's tangent plane by more than [`OFF_PLANE`] of their distance, which the other
+    /// face of a thin wall is and the point's own face is not. The planes, of each point's
+    /// [`PLANE_NEIGHBOURS`] nearest, are fitted when the point is first kept.
+    /// (3,000-point samples of the dev differential carrier without normals: +11 % and
+    /// +33 % thinned, -2 % whole.)
+    Planes(Vec<Option<Vector>>),
+    /// Noise scatters a point's own face off its plane too: none.
+    Unknown,
+}
+
+/// A neighbour further off the kept point's tangent plane than this fraction of its distance
+/// (the sine of 17°) is on another face.
+const OFF_PLANE: Real = 0.3;
+/// Neighbours a point's tangent plane is fitted to.
+const PLANE_NEIGHBOURS: usize = 12;
+
 /// One pass of the filter: visit points in order; each point not yet removed is kept and
-/// removes its neighbours within `rad` (with normals, those facing its way: 10,000-point
-/// samples of the dev servo horn, a plate with holes, swelled by 5–9 % when its rims and the
-/// far sides of its walls were thinned away with the rest).
-fn filter(cloud: &PointCloud, tree: &kiddo::ImmutableKdTree<f64, 3>, rad: Real) -> Vec<usize> {
+/// removes its neighbours within `rad` but those the surface still needs (see [`Facing`]).
+fn filter(
+    cloud: &PointCloud,
+    tree: &kiddo::ImmutableKdTree<f64, 3>,
+    rad: Real,
+    facing: &mut Facing,
+) -> Vec<usize> {
+    let points = cloud.points();
     let mut removed = vec![false; cloud.len()];
     let mut kept = Vec::new();
-    let normals = cloud.normals();
-    for (i, p) in cloud.points().iter().enumerate() {
+    for (i, p) in points.iter().enumerate() {
         if removed[i] {
             continue;
         }
         kept.push(i);
-        let neighbours = tree
-            .query(&[p.x, p.y, p.z])
+        let at = [p.x, p.y, p.z];
+        let query = tree.query(&at);
+        let neighbours = query
             .within::<SquaredEuclidean<f64>>(rad * rad)
             .unsorted()
             .execute();
         for neighbour in neighbours {
             let j = neighbour.item as usize;
-            // A neighbour facing more than 90° away is on the far side of a wall thinner than
-            // `rad`, or across an edge sharper than a right angle: the surface there needs it.
-            removed[j] |= normals.is_none_or(|n| n[i].dot(&n[j]) > 0.0);
+            removed[j] |= match facing {
+                Facing::Normals(n) => n[i].dot(&n[j]) > 0.0,
+                Facing::Planes(planes) => {
+                    let axis = planes[i].get_or_insert_with(|| {
+                        let k = NonZero::new(PLANE_NEIGHBOURS.min(points.len())).unwrap();
+                        let nearest = query.nearest_n::<SquaredEuclidean<f64>>(k).execute();
+                        let around: Vec<_> =
+                            nearest.iter().map(|n| points[n.item as usize]).collect();
+                        PrincipalFrame::of(&around).axes[0]
+                    });
+                    let link = points[j] - p;
+                    axis.dot(&link).abs() <= OFF_PLANE * link.norm()
+                }
+                Facing::Unknown => true,
+            };
         }
     }
     kept
@@ -112,7 +166,12 @@ mod tests {
             .map(|i| Point::new((i % 200) as Real * 0.01, (i / 200) as Real * 0.01, 0.0))
             .collect();
         let cloud = PointCloud::new(points, None).unwrap();
-        let out = decimate(&cloud, 2.0 * 1.99 * 1.99, &DecimateOptions::default());
+        let out = decimate(
+            &cloud,
+            2.0 * 1.99 * 1.99,
+            false,
+            &DecimateOptions::default(),
+        );
         assert!((1900..=2100).contains(&out.len()), "{}", out.len());
     }
 
@@ -133,14 +192,23 @@ mod tests {
                 normals.push(crate::geometry::Vector::new(0.0, 0.0, nz));
             }
         }
-        let cloud = PointCloud::new(points, Some(normals)).unwrap();
-        let out = decimate(&cloud, 8.0, &DecimateOptions::default());
-        let top = out.points().iter().filter(|p| p.z > 0.005).count();
-        assert!((1900..=2100).contains(&out.len()), "{}", out.len());
-        assert!(
-            (900..=1100).contains(&top),
-            "{top} of {} on the top face",
-            out.len()
-        );
+        let decimated = |cloud: &PointCloud, noise_free| {
+            let out = decimate(cloud, 8.0, noise_free, &DecimateOptions::default());
+            let top = out.points().iter().filter(|p| p.z > 0.005).count();
+            (out.len(), top)
+        };
+        // Told apart by the normals, or without them by the points' tangent planes; but a
+        // noisy cloud's points are not on their planes, and its top face is thinned away.
+        let with_normals = PointCloud::new(points.clone(), Some(normals)).unwrap();
+        let without = PointCloud::new(points, None).unwrap();
+        for (kept, top) in [decimated(&with_normals, false), decimated(&without, true)] {
+            assert!((1900..=2100).contains(&kept), "{kept}");
+            assert!(
+                (900..=1100).contains(&top),
+                "{top} of {kept} on the top face"
+            );
+        }
+        let (kept, top) = decimated(&without, false);
+        assert!(top < kept / 10, "{top} of {kept} on the top face");
     }
 }

@@ -1,4 +1,4 @@
-//! Oriented normals for a noisy cloud that came without them, to guide its final mesh.
+//! Oriented normals for a cloud that came without them, to guide its final mesh.
 //!
 //! Not in the paper, whose clouds came from meshes. A smoothed noisy cloud still scatters its
 //! points by a fraction of their spacing, and the crust's labels, which only see the Delaunay
@@ -6,6 +6,9 @@
 //! 9 % of its volume to such a tunnel, and the bunny gained 7 % in webs between its parts.
 //! Given oriented normals, the labelling also weighs each tetrahedron against its corners'
 //! tangent planes (as for a cloud with normals), and they come out at -2.7 % and -0.9 %.
+//! A clean cloud without normals (a scan with no normal estimation) has the same trouble
+//! wherever a wall is thinner than the sampling: the dev rescans of the shape sorter, the
+//! differential carrier and the servo horn (1,500 points) swelled by 9–15 %.
 //!
 //! The normals: the principal axis of least spread of each point's 16 nearest neighbours,
 //! oriented consistently along a maximum spanning tree of the neighbour graph weighted by
@@ -14,6 +17,12 @@
 //! edge or a tip leaves undefined does not carry a flip across. Each connected patch is then
 //! turned outward by a vote of its points against a first mesh of the same cloud: that mesh
 //! is right over most of the surface, and a patch outvotes the few points where it is not.
+//!
+//! In a cloud without noise a point's own face lies on its tangent plane, which tells the
+//! faces of a thin wall apart: the tree does not link across to another face, a point that
+//! sees the wall's other face behind it votes (four times over) that it faces away from it,
+//! and a point whose neighbours' votes clearly contradict its patch is turned. Noise
+//! scatters a point's own face off its plane too, so a noisy cloud gets none of these.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -21,7 +30,7 @@ use std::num::NonZero;
 
 use kiddo::SquaredEuclidean;
 
-use crate::geometry::{PointCloud, Real, TriMesh, Vector, kd_tree};
+use crate::geometry::{Point, PointCloud, Real, TriMesh, Vector, kd_tree};
 
 use super::smooth::PrincipalFrame;
 
@@ -37,11 +46,30 @@ const MIN_PARALLEL: Real = 0.5;
 /// (Measured on three noisy 10,000-point copies of every dev object: 0.5 leaves only the four
 /// thin-walled objects outside 6 %, 0.8 also the bunny once.)
 const MIN_MAJORITY: Real = 0.5;
+/// In a cloud without noise, a link further off either end's tangent plane than this (|sin|,
+/// 30°) crosses to another face (of a wall thinner than the neighbourhood) and is not followed.
+const MAX_LINK_OFF_PLANE: Real = 0.5;
+/// A point is turned against its patch by at least this much net evidence of its neighbours
+/// (a wall, or four votes of the first mesh).
+const MIN_LOCAL_EVIDENCE: Real = 4.0;
+/// A neighbour is on another face when it is off the point's tangent plane by more than this
+/// fraction of its distance (|sin| of the angle, 17°)...
+const WALL_OFF_PLANE: Real = 0.3;
+/// ... and its axis is within 26° of the point's (|cos|).
+const WALL_PARALLEL: Real = 0.9;
+/// A point's side of a thin wall outweighs the first mesh's vote at it this many times over:
+/// the first mesh is wrong just where the walls are thinner than the sampling.
+const WALL_WEIGHT: Real = 4.0;
 
 /// Normals of `cloud` oriented outward by `mesh`, a closed mesh of the same points whose
 /// vertex v is point `vertex_source[v]`. A patch that no mesh vertex votes on gets zero
 /// normals (no evidence either way).
-pub fn oriented_normals(cloud: &PointCloud, mesh: &TriMesh, vertex_source: &[u32]) -> Vec<Vector> {
+pub fn oriented_normals(
+    cloud: &PointCloud,
+    mesh: &TriMesh,
+    vertex_source: &[u32],
+    noise_free: bool,
+) -> Vec<Vector> {
     let points = cloud.points();
     let tree = kd_tree(points);
     let k = NonZero::new(NEIGHBOURS.min(points.len())).unwrap_or(NonZero::<usize>::MIN);
@@ -91,6 +119,14 @@ pub fn oriented_normals(cloud: &PointCloud, mesh: &TriMesh, vertex_source: &[u32
         }
     }
 
+    let wall: Vec<Option<Real>> = (0..points.len())
+        .map(|i| noise_free.then(|| wall_side(i, &nearest[i], points, &axes))?)
+        .collect();
+    // Each point's evidence for its axis pointing outward: the first mesh's vote and,
+    // weighted, its side of a thin wall.
+    let evidence: Vec<Real> = (0..points.len())
+        .map(|i| vote[i] + WALL_WEIGHT * wall[i].unwrap_or(0.0))
+        .collect();
     let mut normals = axes.clone();
     let mut patch_of = vec![usize::MAX; points.len()];
     let mut ballots: Vec<(Real, Real)> = Vec::new(); // (net, cast)
@@ -111,12 +147,15 @@ pub fn oriented_normals(cloud: &PointCloud, mesh: &TriMesh, vertex_source: &[u32
             if normals[to].dot(&normals[from]) < 0.0 {
                 normals[to] = -normals[to];
             }
-            ballots[patch].0 += vote[to] * normals[to].dot(&axes[to]);
-            ballots[patch].1 += vote[to].abs();
+            ballots[patch].0 += evidence[to] * normals[to].dot(&axes[to]);
+            ballots[patch].1 += evidence[to].abs();
             for &j in &links[to] {
-                let parallel = axes[to].dot(&axes[j as usize]).abs();
-                if patch_of[j as usize] == usize::MAX && parallel >= MIN_PARALLEL {
-                    heap.push(Link::new(to, j as usize, parallel));
+                let j = j as usize;
+                let parallel = axes[to].dot(&axes[j]).abs();
+                let followed =
+                    parallel >= MIN_PARALLEL && !(noise_free && across(points, &axes, to, j));
+                if patch_of[j] == usize::MAX && followed {
+                    heap.push(Link::new(to, j, parallel));
                 }
             }
         }
@@ -125,10 +164,84 @@ pub fn oriented_normals(cloud: &PointCloud, mesh: &TriMesh, vertex_source: &[u32
         let (net, cast) = ballots[patch_of[i]];
         *n = match net.abs() > 0.0 && net.abs() >= MIN_MAJORITY * cast {
             true => *n * net.signum(),
-            false => Vector::zeros(),
+            // A point of an undecided patch on one side of a thin wall faces away from the
+            // other side, where the first mesh agrees.
+            false => match wall[i] {
+                Some(side) if side * vote[i] > 0.0 => axes[i] * side,
+                _ => Vector::zeros(),
+            },
         };
     }
+    if noise_free {
+        turn_by_neighbours(&mut normals, &nearest, points, &axes, &evidence);
+    }
     normals
+}
+
+/// Turns each point whose neighbours' evidence (on its own face) clearly contradicts the
+/// orientation its patch gave it: a patch can be turned in part, across a link between faces
+/// that the filters missed (a 1,500-point rescan of the dev differential carrier: 160 of its
+/// points, guided mesh +28 % against -0.1 % unguided).
+fn turn_by_neighbours(
+    normals: &mut [Vector],
+    nearest: &[Vec<u32>],
+    points: &[Point],
+    axes: &[Vector],
+    evidence: &[Real],
+) {
+    let decided = normals.to_vec();
+    for (i, normal) in normals.iter_mut().enumerate() {
+        let local: Real = (nearest[i].iter().map(|&j| j as usize))
+            .filter(|&j| !across(points, axes, i, j) && axes[i].dot(&axes[j]).abs() >= MIN_PARALLEL)
+            .map(|j| evidence[j] * axes[i].dot(&axes[j]).signum())
+            .sum();
+        if local.abs() >= MIN_LOCAL_EVIDENCE && decided[i].dot(&axes[i]) * local <= 0.0 {
+            *normal = axes[i] * local.signum();
+        }
+    }
+}
+
+/// Whether the link from point `i` to `j` lies further off either one's tangent plane than
+/// [`MAX_LINK_OFF_PLANE`]: to another face, in a cloud without noise.
+fn across(points: &[Point], axes: &[Vector], i: usize, j: usize) -> bool {
+    let link = points[j] - points[i];
+    let off_plane = axes[i].dot(&link).abs().max(axes[j].dot(&link).abs());
+    off_plane > MAX_LINK_OFF_PLANE * link.norm()
+}
+
+/// Whether point `i` is on one face of a wall thinner than its neighbourhood: +1 when the
+/// wall's other face lies behind it along its axis (so that the axis points outward), -1 when
+/// in front, `None` when no other face is seen or one is seen on either side.
+///
+/// The other face: at least two neighbours further off the point's tangent plane than
+/// [`WALL_OFF_PLANE`] of their distance, whose axes are parallel to the point's (within
+/// [`WALL_PARALLEL`]). A curved surface puts its own neighbours off the tangent plane by
+/// about half the angle its axes turn over the distance, so they are not taken for a face;
+/// a sharp edge turns its axes too far.
+fn wall_side(i: usize, neighbours: &[u32], points: &[Point], axes: &[Vector]) -> Option<Real> {
+    let (mut behind, mut in_front) = (0, 0);
+    for &j in neighbours {
+        match other_face(points, axes, i, j as usize) {
+            Some(true) => behind += 1,
+            Some(false) => in_front += 1,
+            None => {}
+        }
+    }
+    match (behind, in_front) {
+        (2.., 0) => Some(1.0),
+        (0, 2..) => Some(-1.0),
+        _ => None,
+    }
+}
+
+/// Whether point `j` is on another face than point `i`, parallel to it: `Some(true)` behind
+/// `i` along its axis, `Some(false)` in front (see [`wall_side`]).
+fn other_face(points: &[Point], axes: &[Vector], i: usize, j: usize) -> Option<bool> {
+    let link = points[j] - points[i];
+    let offset = link.dot(&axes[i]);
+    let parallel = axes[j].dot(&axes[i]).abs();
+    (offset.abs() > WALL_OFF_PLANE * link.norm() && parallel > WALL_PARALLEL)
+        .then_some(offset < 0.0)
 }
 
 /// A candidate tree edge, the most parallel first.
@@ -171,7 +284,7 @@ mod tests {
 
     use super::*;
     use crate::cloud::{SmoothOptions, smooth};
-    use crate::geometry::Point;
+    use crate::geometry::surface_sample;
     use crate::reconstruct::{ReconstructOptions, reconstruct};
 
     #[test]
@@ -190,7 +303,7 @@ mod tests {
             &SmoothOptions::default(),
         );
         let first = reconstruct(&cloud, &ReconstructOptions::default()).unwrap();
-        let normals = oriented_normals(&cloud, &first.mesh, &first.vertex_source);
+        let normals = oriented_normals(&cloud, &first.mesh, &first.vertex_source, false);
         let outward = cloud
             .points()
             .iter()
@@ -204,7 +317,33 @@ mod tests {
         for face in &mut inverted.faces {
             face.swap(1, 2);
         }
-        let turned = oriented_normals(&cloud, &inverted, &first.vertex_source);
+        let turned = oriented_normals(&cloud, &inverted, &first.vertex_source, false);
         assert!(normals.iter().zip(&turned).all(|(a, b)| *a == -*b));
+    }
+
+    #[test]
+    fn both_faces_of_a_plate_thinner_than_the_sampling_face_outward() {
+        // A 1 × 1 plate 0.02 thick; 2,000 samples lie about 0.03 apart, so each point's
+        // neighbourhood spans both faces. (As if noisy, no patch is oriented: 0 outward.)
+        let plate = TriMesh::cuboid(Point::origin(), Point::new(1.0, 1.0, 0.02));
+        let sampled = surface_sample(&plate, 2000, 1).unwrap();
+        let truth = sampled.normals().unwrap();
+        let cloud = PointCloud::new(sampled.points().to_vec(), None).unwrap();
+        let options = ReconstructOptions {
+            min_confidence: 0.0,
+            ..Default::default()
+        };
+        let first = reconstruct(&cloud, &options).unwrap();
+        let outward = |noise_free| {
+            let normals = oriented_normals(&cloud, &first.mesh, &first.vertex_source, noise_free);
+            let right = normals.iter().zip(truth).filter(|(n, t)| n.dot(t) > 0.9);
+            right.count()
+        };
+        let (clean, as_if_noisy) = (outward(true), outward(false));
+        assert!(clean >= 1800, "{clean} of 2000 outward");
+        assert!(
+            as_if_noisy < 1000,
+            "{as_if_noisy} of 2000 outward without the walls"
+        );
     }
 }

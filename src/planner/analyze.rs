@@ -9,11 +9,11 @@ use crate::cloud::{
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
-    MassProperties, NormalHullOptions, PointCloud, Real, TriMesh, convex_hull,
+    MassProperties, NormalHullOptions, PointCloud, Real, TriMesh, Vector, convex_hull,
     convex_hull_with_sources, normal_hull,
 };
 use crate::reconstruct::{
-    ReconstructError, ReconstructOptions, Reconstruction, confidence, reconstruct,
+    ReconstructError, ReconstructOptions, Reconstruction, Tetrahedralization, confidence,
 };
 use crate::segment::{SegmentOptions, Segmentation, segment};
 
@@ -234,9 +234,9 @@ struct Built {
 
 /// Steps 4–6 on the cleaned cloud: decimation to n ± 5 % with eq. (1) on `hull_area`, the
 /// area of the cloud's hull (after meshing and interpolating a sparse cloud, paper II-B2),
-/// the smoothing of a noisy cloud, the mesh (twice for a noisy cloud without normals: the
-/// second guided by normals oriented against the first, see [`oriented_normals`]), and its
-/// re-closing without long-face spikes.
+/// the smoothing of a noisy cloud, the mesh (labelled twice for a cloud without normals: the
+/// second time guided by normals oriented against the first, see [`guided_mesh`]; so is a
+/// sparse cloud's first mesh), and its re-closing without long-face spikes.
 ///
 /// A `noisy` cloud (told by the cleaned cloud, at its own density) is smoothed where it is
 /// meshed: after the decimation (or before the sparse cloud's first mesh), at the density the
@@ -264,43 +264,39 @@ fn build_mesh(
             min_confidence: 0.0,
             ..options.reconstruct.clone()
         };
-        let rough = timings.time("mesh", || reconstruct(&measured, &rough_options))?;
+        let (rough, guide) = guided_mesh(&measured, noisy, &rough_options, timings)?;
         cancel.check()?;
         let dense = timings.time("interpolate", || {
-            // The rough mesh's vertices are measured points: their own normals, where measured.
-            let normals: Option<Vec<_>> = measured
-                .normals()
-                .map(|n| rough.vertex_source.iter().map(|&i| n[i as usize]).collect());
-            interpolate(&rough.mesh, normals.as_deref(), &options.interpolate)
+            // The rough mesh's vertices are measured points: their own normals (measured or
+            // estimated), else the mesh's.
+            let mesh_normals = rough.mesh.vertex_normals();
+            let normals: Vec<_> = (rough.vertex_source.iter().zip(&mesh_normals))
+                .map(|(&i, &own)| {
+                    let measured = guide
+                        .as_ref()
+                        .and_then(|g| g[i as usize].try_normalize(0.0));
+                    measured.unwrap_or(own)
+                })
+                .collect();
+            interpolate(&rough.mesh, Some(&normals), &options.interpolate)
         });
         let dense = dense.ok_or(PlanError::TooFewPoints {
             found: clean.len(),
             needed: options.min_points,
         })?;
         let samples = timings.time("decimate", || {
-            decimate(&dense, hull_area, &options.decimate)
+            decimate(&dense, hull_area, !noisy, &options.decimate)
         });
         (samples, Some(measured))
     } else {
-        let decimated = timings.time("decimate", || decimate(clean, hull_area, &options.decimate));
+        let decimated = timings.time("decimate", || {
+            decimate(clean, hull_area, !noisy, &options.decimate)
+        });
         (smoothed(&decimated, timings), None)
     };
     cancel.check()?;
 
-    let mut built = timings.time("mesh", || reconstruct(&samples, &options.reconstruct))?;
-    // A noisy cloud without normals: mesh it again, guided by normals oriented by this mesh.
-    let samples = match noisy && samples.normals().is_none() {
-        true => {
-            let normals = timings.time("mesh", || {
-                oriented_normals(&samples, &built.mesh, &built.vertex_source)
-            });
-            let guided = PointCloud::new(samples.points().to_vec(), Some(normals))
-                .map_err(|_| PlanError::Mesh(ReconstructError::NoSurface))?;
-            built = timings.time("mesh", || reconstruct(&guided, &options.reconstruct))?;
-            guided
-        }
-        false => samples,
-    };
+    let (mut built, mut guide) = guided_mesh(&samples, noisy, &options.reconstruct, timings)?;
     // Paper II-A: points that only long faces reach are residual noise; drop them and re-close.
     let spikes = long_face_vertices(&built.mesh);
     let samples = if spikes.is_empty() {
@@ -312,7 +308,11 @@ fn build_mesh(
         }
         let keep: Vec<usize> = (0..samples.len()).filter(|&i| !drop[i]).collect();
         let kept = samples.select(&keep);
-        built = timings.time("mesh", || reconstruct(&kept, &options.reconstruct))?;
+        guide = guide.map(|g| keep.iter().map(|&i| g[i]).collect());
+        built = timings.time("mesh", || {
+            let tetrahedra = Tetrahedralization::new(kept.points(), &options.reconstruct)?;
+            tetrahedra.surface(guide.as_deref(), &options.reconstruct)
+        })?;
         kept
     };
     let Reconstruction {
@@ -337,4 +337,38 @@ fn build_mesh(
         mesh,
         confidence: mesh_confidence,
     })
+}
+
+/// `cloud`'s mesh and its guide: the mesh guided by the cloud's normals when it has them;
+/// else a first mesh, normals estimated and oriented by it (zero where they could not be, see
+/// [`oriented_normals`]), and the same tetrahedra labelled again, guided by them, unless
+/// every normal was oriented and agrees with the first mesh, which is then kept.
+fn guided_mesh(
+    cloud: &PointCloud,
+    noisy: bool,
+    options: &ReconstructOptions,
+    timings: &mut Timings,
+) -> Result<(Reconstruction, Option<Vec<Vector>>), PlanError> {
+    let tetrahedra = timings.time("mesh", || Tetrahedralization::new(cloud.points(), options))?;
+    if let Some(normals) = cloud.normals() {
+        let mesh = timings.time("mesh", || tetrahedra.surface(Some(normals), options))?;
+        return Ok((mesh, Some(normals.to_vec())));
+    }
+    let first_options = ReconstructOptions {
+        min_confidence: 0.0,
+        ..options.clone()
+    };
+    let first = timings.time("mesh", || tetrahedra.surface(None, &first_options))?;
+    let normals = timings.time("mesh", || {
+        oriented_normals(cloud, &first.mesh, &first.vertex_source, !noisy)
+    });
+    let vertex_normals = first.mesh.vertex_normals();
+    let confirmed = normals.iter().all(|n| *n != Vector::zeros())
+        && (first.vertex_source.iter().zip(&vertex_normals))
+            .all(|(&i, m)| normals[i as usize].dot(m) >= 0.0);
+    let mesh = match confirmed && first.confidence >= options.min_confidence {
+        true => first,
+        false => timings.time("mesh", || tetrahedra.surface(Some(&normals), options))?,
+    };
+    Ok((mesh, Some(normals)))
 }

@@ -95,6 +95,11 @@ pub fn label(
                 })
                 .sum::<Real>()
                 / 4.0;
+            // No vote (corners without normals: estimated ones that could not be oriented) is
+            // no evidence, so that a zero guide labels as no guide does.
+            if vote == 0.0 {
+                continue;
+            }
             if vote < 0.0 {
                 inside[t] = -vote;
             } else {

@@ -23,7 +23,7 @@ mod shield;
 
 use std::time::Instant;
 
-use crate::geometry::{Delaunay3, DelaunayError, PointCloud, TriMesh};
+use crate::geometry::{Delaunay3, DelaunayError, Point, PointCloud, TriMesh, Vector};
 
 pub use confidence::confidence;
 
@@ -79,48 +79,81 @@ pub enum ReconstructError {
     LowConfidence { confidence: f64, minimum: f64 },
 }
 
-/// Builds a closed mesh through the points of `cloud` (paper II-C).
+/// Builds a closed mesh through the points of `cloud` (paper II-C), guided by its normals
+/// when it has them.
 pub fn reconstruct(
     cloud: &PointCloud,
     options: &ReconstructOptions,
 ) -> Result<Reconstruction, ReconstructError> {
-    let samples = cloud.points();
-    let started = Instant::now();
-    let shield = shield::shield(samples, options.shield_points);
-    let mut points = samples.to_vec();
-    points.extend_from_slice(&shield);
-    let delaunay = Delaunay3::new(&points).map_err(|e| match e {
-        DelaunayError::TooFewPoints => ReconstructError::TooFewPoints(samples.len()),
-        DelaunayError::Coplanar => ReconstructError::Coplanar,
-    })?;
-    let delaunay_ms = started.elapsed().as_secs_f64() * 1e3;
+    Tetrahedralization::new(cloud.points(), options)?.surface(cloud.normals(), options)
+}
 
-    let started = Instant::now();
-    let n_samples = samples.len();
-    let spheres = circumspheres::circumspheres(&delaunay);
-    let poles = poles::poles(&delaunay, &spheres, n_samples);
-    let is_sample = |v: u32| (v as usize) < n_samples;
-    let mut labels = labelling::label(&delaunay, &spheres, &poles, n_samples, cloud.normals());
-    manifold::make_manifold(&delaunay, &mut labels, is_sample);
-    let (mesh, vertex_source) = boundary::boundary_mesh(&delaunay, &labels);
-    if mesh.faces.is_empty() {
-        return Err(ReconstructError::NoSurface);
+/// Steps 1–3, which depend on the points alone: the Delaunay tetrahedralization of the
+/// samples and their shield, its balls, and the samples' poles. One tetrahedralization can be
+/// labelled under several guides.
+pub struct Tetrahedralization {
+    delaunay: Delaunay3,
+    spheres: Vec<circumspheres::Ball>,
+    poles: Vec<Option<poles::Poles>>,
+    n_samples: usize,
+    delaunay_ms: f64,
+}
+
+impl Tetrahedralization {
+    pub fn new(samples: &[Point], options: &ReconstructOptions) -> Result<Self, ReconstructError> {
+        let started = Instant::now();
+        let shield = shield::shield(samples, options.shield_points);
+        let mut points = samples.to_vec();
+        points.extend_from_slice(&shield);
+        let delaunay = Delaunay3::new(&points).map_err(|e| match e {
+            DelaunayError::TooFewPoints => ReconstructError::TooFewPoints(samples.len()),
+            DelaunayError::Coplanar => ReconstructError::Coplanar,
+        })?;
+        let spheres = circumspheres::circumspheres(&delaunay);
+        let poles = poles::poles(&delaunay, &spheres, samples.len());
+        Ok(Self {
+            delaunay,
+            spheres,
+            poles,
+            n_samples: samples.len(),
+            delaunay_ms: started.elapsed().as_secs_f64() * 1e3,
+        })
     }
-    let confidence = confidence(&mesh, &vertex_source, samples, options.confidence_tolerance);
-    let labelling_ms = started.elapsed().as_secs_f64() * 1e3;
-    if confidence < options.min_confidence {
-        return Err(ReconstructError::LowConfidence {
+
+    /// Steps 4–7: the mesh, guided by `guide`, outward directions one per sample (the cloud's
+    /// normals), where a zero vector gives no guidance at that sample (an estimated normal
+    /// that could not be oriented).
+    pub fn surface(
+        &self,
+        guide: Option<&[Vector]>,
+        options: &ReconstructOptions,
+    ) -> Result<Reconstruction, ReconstructError> {
+        let started = Instant::now();
+        let (delaunay, n_samples) = (&self.delaunay, self.n_samples);
+        let is_sample = |v: u32| (v as usize) < n_samples;
+        let mut labels = labelling::label(delaunay, &self.spheres, &self.poles, n_samples, guide);
+        manifold::make_manifold(delaunay, &mut labels, is_sample);
+        let (mesh, vertex_source) = boundary::boundary_mesh(delaunay, &labels);
+        if mesh.faces.is_empty() {
+            return Err(ReconstructError::NoSurface);
+        }
+        let samples = &delaunay.points[..n_samples];
+        let confidence = confidence(&mesh, &vertex_source, samples, options.confidence_tolerance);
+        let labelling_ms = started.elapsed().as_secs_f64() * 1e3;
+        if confidence < options.min_confidence {
+            return Err(ReconstructError::LowConfidence {
+                confidence,
+                minimum: options.min_confidence,
+            });
+        }
+        Ok(Reconstruction {
+            mesh,
+            vertex_source,
             confidence,
-            minimum: options.min_confidence,
-        });
+            delaunay_ms: self.delaunay_ms,
+            labelling_ms,
+        })
     }
-    Ok(Reconstruction {
-        mesh,
-        vertex_source,
-        confidence,
-        delaunay_ms,
-        labelling_ms,
-    })
 }
 
 #[cfg(test)]
@@ -129,7 +162,28 @@ mod tests {
     use rand_distr::{Distribution, UnitSphere};
 
     use super::*;
-    use crate::geometry::{MassProperties, Point, Vector};
+    use crate::geometry::MassProperties;
+
+    #[test]
+    fn a_zero_guide_labels_as_no_guide() {
+        // A rough sphere, whose slivers the labelling has to decide.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
+        let points: Vec<Point> = (0..2000)
+            .map(|i| {
+                let [x, y, z]: [f64; 3] = UnitSphere.sample(&mut rng);
+                Point::new(x, y, z) * (1.0 + 0.02 * ((i * 37 % 11) as f64 / 10.0 - 0.5))
+            })
+            .collect();
+        let options = ReconstructOptions {
+            min_confidence: 0.0,
+            ..Default::default()
+        };
+        let tetrahedra = Tetrahedralization::new(&points, &options).unwrap();
+        let unguided = tetrahedra.surface(None, &options).unwrap();
+        let zeros = vec![Vector::zeros(); points.len()];
+        let zero_guide = tetrahedra.surface(Some(&zeros), &options).unwrap();
+        assert_eq!(unguided.mesh.faces, zero_guide.mesh.faces);
+    }
 
     #[test]
     fn two_separate_solids_are_both_kept() {
