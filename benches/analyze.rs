@@ -60,6 +60,12 @@ fn benches(c: &mut Criterion) {
                 )
             })
         });
+        // Without normals (a scan without normal estimation): a first labelling, estimated
+        // normals oriented by it, and a second labelling guided by them.
+        let bare = PointCloud::new(dense.points().to_vec(), None).expect("a cloud");
+        group.bench_function(format!("analyze {id}, 10000 points without normals"), |b| {
+            b.iter(|| analyze(black_box(&bare), &AnalyzeOptions::default(), &Cancel::new()))
+        });
         let cloud = common::cloud(&format!("objects/{id}/full.ply"));
         group.bench_function(format!("mesh {id}, 2000 points"), |b| {
             b.iter(|| reconstruct(black_box(&cloud), &ReconstructOptions::default()))

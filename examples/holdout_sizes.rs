@@ -4,14 +4,16 @@
 //! `full` (10,000 points with normals; volume within 3 % and centre of mass within 1 % of the
 //! diagonal), `noisy` (those points plus N(0, σ²) on every coordinate, σ = 0.5 % of the
 //! diagonal, and 2 % outliers in the bounding box enlarged by 25 % on every side; volume
-//! within 6 %) and `sparse` (800 points with normals; volume within 10 %).
+//! within 6 %), `sparse` (800 points with normals; volume within 10 %) and `rescan` (3,000
+//! points without normals, as the holdout's rescans; volume within 6 %, the bound of the dev
+//! rescans' s³ test).
 //!
-//! `cargo run --release --example holdout_sizes [full,noisy,sparse]`
+//! `cargo run --release --example holdout_sizes [full,noisy,sparse,rescan]`
 
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use graspd::geometry::{Point, surface_sample};
+use graspd::geometry::{Point, PointCloud, surface_sample};
 use graspd::planner::{AnalyzeOptions, Cancel, analyze};
 use graspd::reconstruct::ReconstructOptions;
 
@@ -21,7 +23,7 @@ const COPIES: u64 = 3;
 fn main() {
     let kinds = std::env::args()
         .nth(1)
-        .unwrap_or_else(|| "full,noisy,sparse".to_string());
+        .unwrap_or_else(|| "full,noisy,sparse,rescan".to_string());
     let options = AnalyzeOptions {
         reconstruct: ReconstructOptions {
             min_confidence: 0.0,
@@ -45,7 +47,14 @@ fn main() {
                         (common::noisy_copy(&full, diagonal, copy), 0.06)
                     }
                     "sparse" => (surface_sample(&mesh, 800, 300 + copy).unwrap(), 0.10),
-                    _ => panic!("kinds are full, noisy and sparse"),
+                    "rescan" => {
+                        let points = surface_sample(&mesh, 3_000, 400 + copy).unwrap();
+                        (
+                            PointCloud::new(points.points().to_vec(), None).unwrap(),
+                            0.06,
+                        )
+                    }
+                    _ => panic!("kinds are full, noisy, sparse and rescan"),
                 };
                 let (error, com) = match analyze(&cloud, &options, &Cancel::new()) {
                     Ok(a) => (
