@@ -63,7 +63,8 @@ const WALL_WEIGHT: Real = 4.0;
 
 /// Normals of `cloud` oriented outward by `mesh`, a closed mesh of the same points whose
 /// vertex v is point `vertex_source[v]`. A patch that no mesh vertex votes on gets zero
-/// normals (no evidence either way).
+/// normals (no evidence either way). `noise_free`: the points lie on the surface, so that the
+/// faces of thin walls are told apart by their tangent planes (see the module's notes).
 pub fn oriented_normals(
     cloud: &PointCloud,
     mesh: &TriMesh,

@@ -59,7 +59,8 @@ pub struct Reconstruction {
     pub vertex_source: Vec<u32>,
     /// Fraction of the cloud's points on the mesh (as vertices or within the tolerance).
     pub confidence: f64,
-    /// Milliseconds spent in the Delaunay tetrahedralization and in the rest.
+    /// Milliseconds spent in the tetrahedralization (with its balls and poles) and in the
+    /// labelling and the rest.
     pub delaunay_ms: f64,
     pub labelling_ms: f64,
 }
