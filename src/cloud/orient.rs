@@ -121,7 +121,10 @@ pub fn oriented_normals(
     }
 
     let wall: Vec<Option<Real>> = (0..points.len())
-        .map(|i| noise_free.then(|| wall_side(i, &nearest[i], points, &axes))?)
+        .map(|i| match noise_free {
+            true => wall_side(i, &nearest[i], points, &axes),
+            false => None,
+        })
         .collect();
     // Each point's evidence for its axis pointing outward: the first mesh's vote and,
     // weighted, its side of a thin wall.
