@@ -6,7 +6,8 @@
 //! Run with `cargo bench --bench analyze`.
 //!
 //! The clouds are drawn uniformly from the dev duck's and the dev mug's true meshes
-//! (`tests/data/objects/*/mesh.ply`), with normals, as the holdout's 10,000-point clouds are.
+//! (`tests/data/objects/*/mesh.ply`), with normals, as the holdout's 10,000-point clouds are;
+//! also without them, and with noise (`tests/common::noisy_copy`).
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -14,6 +15,7 @@ mod common;
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use graspd::cloud::{SmoothOptions, smooth};
 use graspd::geometry::{
     Delaunay3, NormalHullOptions, PointCloud, convex_hull, convex_hull_with_sources, normal_hull,
     surface_sample,
@@ -65,6 +67,25 @@ fn benches(c: &mut Criterion) {
         let bare = PointCloud::new(dense.points().to_vec(), None).expect("a cloud");
         group.bench_function(format!("analyze {id}, 10000 points without normals"), |b| {
             b.iter(|| analyze(black_box(&bare), &AnalyzeOptions::default(), &Cancel::new()))
+        });
+        // A depth sensor's noise (the dev set's recipe): smoothed, with the faces of thin walls
+        // (the mug's) told apart, before a first labelling and a guided second.
+        let diagonal = common::object(id)["bounding_box"]["diagonal"]
+            .as_f64()
+            .expect("a diagonal");
+        let noisy = common::noisy_copy(&dense, diagonal, 1);
+        group.bench_function(format!("analyze {id}, 10000 noisy points"), |b| {
+            b.iter(|| {
+                analyze(
+                    black_box(&noisy),
+                    &AnalyzeOptions::default(),
+                    &Cancel::new(),
+                )
+            })
+        });
+        let noisy = common::cloud(&format!("objects/{id}/noisy.ply"));
+        group.bench_function(format!("smooth {id}, 2000 noisy points"), |b| {
+            b.iter(|| smooth(black_box(&noisy), &SmoothOptions::default()))
         });
         let cloud = common::cloud(&format!("objects/{id}/full.ply"));
         group.bench_function(format!("mesh {id}, 2000 points"), |b| {

@@ -8,7 +8,8 @@
 //! points without normals, as the holdout's rescans; volume within 6 %, the bound of the dev
 //! rescans' s³ test).
 //!
-//! `cargo run --release --example holdout_sizes [full,noisy,sparse,rescan]`
+//! `cargo run --release --example holdout_sizes [full,noisy,sparse,rescan] [first copy]`
+//! (copies 0–2 by default; another first copy draws three other clouds of each kind).
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -24,6 +25,9 @@ fn main() {
     let kinds = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "full,noisy,sparse,rescan".to_string());
+    let first: u64 = std::env::args()
+        .nth(2)
+        .map_or(0, |a| a.parse().expect("the first copy is a number"));
     let options = AnalyzeOptions {
         reconstruct: ReconstructOptions {
             min_confidence: 0.0,
@@ -39,7 +43,7 @@ fn main() {
             let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
             let volume = object["volume"].as_f64().unwrap();
             let center_of_mass = common::point(&object["center_of_mass"]);
-            for copy in 0..COPIES {
+            for copy in first..first + COPIES {
                 let (cloud, bound) = match kind {
                     "full" => (surface_sample(&mesh, 10_000, 100 + copy).unwrap(), 0.03),
                     "noisy" => {

@@ -178,10 +178,10 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
     assert!(rows.iter().all(|r| r.closed));
     // The issue asks for all within 6 %. The walls of the shape sorter and the servo horn are
     // 4 noise deviations thick (0.5 % of the object's size), the mug's and the differential
-    // carrier's 8: their two sides' noise layers meet, and the smoothing merges them. Every
-    // other object is within 6 % (as on the noisy copies drawn anew, below): held there, and
-    // the issue stays open on the four.
-    assert!(outside.len() <= 4, "{outside:?}");
+    // carrier's 8: their two faces' noise layers meet. The smoothing tells them apart (it
+    // merged them, and the four were 26 % to 313 % off); the shape sorter (+7 %) and the
+    // carrier (-9 %, whose thin ribs are not all found) stay outside.
+    assert!(outside.len() <= 2, "{outside:?}");
 }
 
 #[test]
@@ -214,10 +214,10 @@ fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
         "noisy copies outside the bounds: {} of 60 {outside:?}; median volume error {median_error:.4}",
         outside.len()
     );
-    // Outside: both copies of the four objects whose walls are 4–8 noise deviations thick
-    // (mug, shape sorter, differential carrier, servo horn; see the test above).
-    assert!(outside.len() <= 8, "{outside:?}");
-    assert!(median_error <= 0.025);
+    // Outside: copies of the objects whose walls are 4–8 noise deviations thick (see the test
+    // above); before their faces were told apart, both copies of all four (8 of 60).
+    assert!(outside.len() <= 3, "{outside:?}");
+    assert!(median_error <= 0.02);
 }
 
 #[test]

@@ -5,6 +5,7 @@
 mod decimate;
 mod denoise;
 mod interpolate;
+mod layers;
 mod orient;
 mod random_reduction;
 mod smooth;
@@ -12,6 +13,7 @@ mod smooth;
 pub use decimate::{DecimateOptions, decimate};
 pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
 pub use interpolate::{InterpolateOptions, interpolate};
-pub use orient::oriented_normals;
+pub use layers::{WallFace, WallOptions, wall_faces};
+pub use orient::{Faces, oriented_normals};
 pub use random_reduction::random_reduction;
-pub use smooth::{SmoothOptions, is_noisy, noise_probe, smooth};
+pub use smooth::{SmoothOptions, Smoothed, is_noisy, noise_probe, smooth};

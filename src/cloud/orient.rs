@@ -22,7 +22,10 @@
 //! faces of a thin wall apart: the tree does not link across to another face, a point that
 //! sees the wall's other face behind it votes (four times over) that it faces away from it,
 //! and a point whose neighbours' votes clearly contradict its patch is turned. Noise
-//! scatters a point's own face off its plane too, so a noisy cloud gets none of these.
+//! scatters a point's own face off its plane too, so a noisy cloud gets none of these; there
+//! the smoothing finds the faces of thin walls ([`super::layers`]), and a point it put on one
+//! takes that face's normal for its axis, votes (four times over) that it faces away from the
+//! other face, and is not linked to a point on the other face.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -61,16 +64,27 @@ const WALL_PARALLEL: Real = 0.9;
 /// the first mesh is wrong just where the walls are thinner than the sampling.
 const WALL_WEIGHT: Real = 4.0;
 
+/// What tells the two faces of a thin wall apart, in a cloud without normals.
+#[derive(Debug, Clone, Copy)]
+pub enum Faces<'a> {
+    /// The points lie on the surface: a point's own face lies on its tangent plane (see the
+    /// module's notes).
+    TangentPlanes,
+    /// A smoothed noisy cloud: the outward normal of the face each point was found on, where
+    /// the smoothing found one ([`super::Smoothed::walls`]).
+    Smoothed(&'a [Option<Vector>]),
+}
+
 /// Normals of `cloud` oriented outward by `mesh`, a closed mesh of the same points whose
 /// vertex v is point `vertex_source[v]`. A patch that no mesh vertex votes on gets zero
-/// normals (no evidence either way). `noise_free`: the points lie on the surface, so that the
-/// faces of thin walls are told apart by their tangent planes (see the module's notes).
+/// normals (no evidence either way). `faces` tells the faces of thin walls apart.
 pub fn oriented_normals(
     cloud: &PointCloud,
     mesh: &TriMesh,
     vertex_source: &[u32],
-    noise_free: bool,
+    faces: Faces,
 ) -> Vec<Vector> {
+    let noise_free = matches!(faces, Faces::TangentPlanes);
     let points = cloud.points();
     let tree = kd_tree(points);
     let k = NonZero::new(NEIGHBOURS.min(points.len())).unwrap_or(NonZero::<usize>::MIN);
@@ -87,11 +101,17 @@ pub fn oriented_normals(
                 .collect()
         })
         .collect();
-    let axes: Vec<Vector> = nearest
-        .iter()
-        .map(|around| {
-            let neighbours: Vec<_> = around.iter().map(|&j| points[j as usize]).collect();
-            PrincipalFrame::of(&neighbours).axes[0]
+    let given = |i: usize| match faces {
+        Faces::Smoothed(walls) => walls.get(i).copied().flatten(),
+        Faces::TangentPlanes => None,
+    };
+    // A face the smoothing found gives the point's axis; else its neighbours' plane does.
+    let axes: Vec<Vector> = (nearest.iter().enumerate())
+        .map(|(i, around)| {
+            given(i).unwrap_or_else(|| {
+                let neighbours: Vec<_> = around.iter().map(|&j| points[j as usize]).collect();
+                PrincipalFrame::of(&neighbours).axes[0]
+            })
         })
         .collect();
     // The symmetric neighbour graph.
@@ -121,9 +141,9 @@ pub fn oriented_normals(
     }
 
     let wall: Vec<Option<Real>> = (0..points.len())
-        .map(|i| match noise_free {
-            true => wall_side(i, &nearest[i], points, &axes),
-            false => None,
+        .map(|i| match faces {
+            Faces::TangentPlanes => wall_side(i, &nearest[i], points, &axes),
+            Faces::Smoothed(_) => given(i).map(|outward| outward.dot(&axes[i]).signum()),
         })
         .collect();
     // Each point's evidence for its axis pointing outward: the first mesh's vote and,
@@ -156,8 +176,13 @@ pub fn oriented_normals(
             for &j in &links[to] {
                 let j = j as usize;
                 let parallel = axes[to].dot(&axes[j]).abs();
-                let followed =
-                    parallel >= MIN_PARALLEL && !(noise_free && across(points, &axes, to, j));
+                let to_other_face = match faces {
+                    Faces::TangentPlanes => across(points, &axes, to, j),
+                    Faces::Smoothed(_) => given(to)
+                        .zip(given(j))
+                        .is_some_and(|(a, b)| a.dot(&b) < 0.0),
+                };
+                let followed = parallel >= MIN_PARALLEL && !to_other_face;
                 if patch_of[j] == usize::MAX && followed {
                     heap.push(Link::new(to, j, parallel));
                 }
@@ -302,12 +327,13 @@ mod tests {
                 Point::new(x + jitter(), y + jitter(), z + jitter())
             })
             .collect();
-        let cloud = smooth(
+        let smoothed = smooth(
             &PointCloud::new(points, None).unwrap(),
             &SmoothOptions::default(),
         );
-        let first = reconstruct(&cloud, &ReconstructOptions::default()).unwrap();
-        let normals = oriented_normals(&cloud, &first.mesh, &first.vertex_source, false);
+        let (cloud, faces) = (&smoothed.cloud, Faces::Smoothed(&smoothed.walls));
+        let first = reconstruct(cloud, &ReconstructOptions::default()).unwrap();
+        let normals = oriented_normals(cloud, &first.mesh, &first.vertex_source, faces);
         let outward = cloud
             .points()
             .iter()
@@ -321,7 +347,7 @@ mod tests {
         for face in &mut inverted.faces {
             face.swap(1, 2);
         }
-        let turned = oriented_normals(&cloud, &inverted, &first.vertex_source, false);
+        let turned = oriented_normals(cloud, &inverted, &first.vertex_source, faces);
         assert!(normals.iter().zip(&turned).all(|(a, b)| *a == -*b));
     }
 
@@ -338,12 +364,12 @@ mod tests {
             ..Default::default()
         };
         let first = reconstruct(&cloud, &options).unwrap();
-        let outward = |noise_free| {
-            let normals = oriented_normals(&cloud, &first.mesh, &first.vertex_source, noise_free);
+        let outward = |faces| {
+            let normals = oriented_normals(&cloud, &first.mesh, &first.vertex_source, faces);
             let right = normals.iter().zip(truth).filter(|(n, t)| n.dot(t) > 0.9);
             right.count()
         };
-        let (clean, as_if_noisy) = (outward(true), outward(false));
+        let (clean, as_if_noisy) = (outward(Faces::TangentPlanes), outward(Faces::Smoothed(&[])));
         assert!(clean >= 1800, "{clean} of 2000 outward");
         assert!(
             as_if_noisy < 1000,

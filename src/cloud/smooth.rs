@@ -16,6 +16,8 @@ use rayon::prelude::*;
 
 use crate::geometry::{Point, PointCloud, Real, Vector, kd_tree};
 
+use super::layers::{WallOptions, wall_faces};
+
 /// Parameters of the smoothing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SmoothOptions {
@@ -33,6 +35,8 @@ pub struct SmoothOptions {
     /// noisy copies of the dev clouds, 12 leaves more noise and 20 reaches across more thin
     /// walls; a quadric has six coefficients, so fewer than 10 fall back to the plane).
     pub fit_neighbours: usize,
+    /// The search for walls thinner than the neighbourhoods, whose faces are smoothed apart.
+    pub walls: WallOptions,
 }
 
 impl Default for SmoothOptions {
@@ -41,6 +45,7 @@ impl Default for SmoothOptions {
             probe_neighbours: 4,
             noise_threshold: 0.2,
             fit_neighbours: 16,
+            walls: WallOptions::default(),
         }
     }
 }
@@ -83,7 +88,7 @@ fn neighbourhood(
 /// The principal frame of a neighbourhood: its centroid, and the eigenvalues (ascending) and
 /// unit eigenvectors of its scatter matrix; the first axis is the normal of the fitted plane.
 pub(super) struct PrincipalFrame {
-    centroid: Point,
+    pub(super) centroid: Point,
     scatter: [Real; 3],
     pub(super) axes: [Vector; 3],
 }
@@ -189,20 +194,47 @@ pub fn is_noisy(cloud: &PointCloud, options: &SmoothOptions) -> bool {
     noise_probe(cloud, options).is_some_and(|median| median > options.noise_threshold)
 }
 
+/// A smoothed cloud, and for each of its points found on one face of a thin wall, that
+/// face's outward normal (see [`super::layers`]).
+#[derive(Debug, Clone)]
+pub struct Smoothed {
+    pub cloud: PointCloud,
+    pub walls: Vec<Option<Vector>>,
+}
+
 /// The cloud with every point projected onto its local quadric (of
-/// [`SmoothOptions::fit_neighbours`] points), for a cloud found [`is_noisy`].
-pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> PointCloud {
+/// [`SmoothOptions::fit_neighbours`] points), for a cloud found [`is_noisy`]; in a cloud
+/// without normals, a point on one face of a thin wall is projected onto that face instead.
+pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> Smoothed {
+    let unchanged = || Smoothed {
+        cloud: cloud.clone(),
+        walls: vec![None; cloud.len()],
+    };
     let Some(fit) = NonZero::new(options.fit_neighbours.min(cloud.len())) else {
-        return cloud.clone();
+        return unchanged();
     };
     let points = cloud.points();
     let tree = kd_tree(points);
+    // With normals, a point's neighbourhood holds its own face only (see `neighbourhood`).
+    let faces = match cloud.normals() {
+        Some(_) => vec![None; points.len()],
+        None => wall_faces(points, &tree, &options.walls),
+    };
     let projected = (0..points.len())
         .into_par_iter()
-        .map(|i| project_on_quadric(&points[i], &neighbourhood(cloud, i, &tree, fit)))
+        .map(|i| match &faces[i] {
+            Some(face) => face.on_face,
+            None => project_on_quadric(&points[i], &neighbourhood(cloud, i, &tree, fit)),
+        })
         .collect();
     let normals = cloud.normals().map(<[Vector]>::to_vec);
-    PointCloud::new(projected, normals).unwrap_or_else(|_| cloud.clone())
+    match PointCloud::new(projected, normals) {
+        Ok(smoothed) => Smoothed {
+            cloud: smoothed,
+            walls: faces.into_iter().map(|f| f.map(|f| f.outward)).collect(),
+        },
+        Err(_) => unchanged(),
+    }
 }
 
 #[cfg(test)]
@@ -243,7 +275,7 @@ mod tests {
             is_noisy(&cloud, &SmoothOptions::default()),
             "a noise of {sigma} is detected"
         );
-        let smoothed = smooth(&cloud, &SmoothOptions::default());
+        let smoothed = smooth(&cloud, &SmoothOptions::default()).cloud;
         let (mean, spread) = radii(&smoothed);
         // The plane through the neighbours' centroid would put the points at r ≈ 0.992.
         assert!((mean - 1.0).abs() < 0.002, "mean radius {mean}");

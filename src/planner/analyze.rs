@@ -4,8 +4,8 @@ use serde::Serialize;
 
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
-    DecimateOptions, DenoiseOptions, InterpolateOptions, SmoothOptions, decimate, denoise,
-    interpolate, is_noisy, long_face_vertices, oriented_normals, random_reduction, smooth,
+    DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, SmoothOptions, Smoothed, decimate,
+    denoise, interpolate, is_noisy, long_face_vertices, oriented_normals, random_reduction, smooth,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
@@ -242,7 +242,8 @@ struct Built {
 /// meshed: after the decimation (or before the sparse cloud's first mesh), at the density the
 /// mesh sees. Smoothing 10,000 points and then decimating them left meshes that lost most of
 /// their volume (a noisy 10,000-point sphere: -85 %), where the same points decimated and then
-/// smoothed give -0.2 %.
+/// smoothed give -0.2 %. The faces of thin walls that the smoothing finds guide the
+/// orientation of the mesh's normals (see [`faces`]).
 fn build_mesh(
     clean: &PointCloud,
     noisy: bool,
@@ -255,8 +256,12 @@ fn build_mesh(
     let sparse = (clean.len() as Real) < target * (1.0 - options.decimate.tolerance);
     let smoothed = |cloud: &PointCloud, timings: &mut Timings| match noisy {
         true => timings.time("denoise", || smooth(cloud, &options.smooth)),
-        false => cloud.clone(),
+        false => Smoothed {
+            cloud: cloud.clone(),
+            walls: Vec::new(),
+        },
     };
+
     let (samples, measured) = if sparse {
         // Paper II-B2: mesh the sparse cloud, subdivide its triangles, then decimate.
         let measured = smoothed(clean, timings);
@@ -264,7 +269,8 @@ fn build_mesh(
             min_confidence: 0.0,
             ..options.reconstruct.clone()
         };
-        let (rough, guide) = guided_mesh(&measured, noisy, &rough_options, timings)?;
+        let faces = faces(&measured, noisy);
+        let (rough, guide) = guided_mesh(&measured.cloud, faces, &rough_options, timings)?;
         cancel.check()?;
         let dense = timings.time("interpolate", || {
             // The rough mesh's vertices are measured points: their own normals (measured or
@@ -287,7 +293,11 @@ fn build_mesh(
         let samples = timings.time("decimate", || {
             decimate(&dense, hull_area, !noisy, &options.decimate)
         });
-        (samples, Some(measured))
+        let interpolated = Smoothed {
+            cloud: samples,
+            walls: Vec::new(),
+        };
+        (interpolated, Some(measured.cloud))
     } else {
         let decimated = timings.time("decimate", || {
             decimate(clean, hull_area, !noisy, &options.decimate)
@@ -296,7 +306,13 @@ fn build_mesh(
     };
     cancel.check()?;
 
-    let (mut built, mut guide) = guided_mesh(&samples, noisy, &options.reconstruct, timings)?;
+    let (mut built, mut guide) = guided_mesh(
+        &samples.cloud,
+        faces(&samples, noisy),
+        &options.reconstruct,
+        timings,
+    )?;
+    let samples = samples.cloud;
     // Paper II-A: points that only long faces reach are residual noise; drop them and re-close.
     let spikes = long_face_vertices(&built.mesh);
     let samples = if spikes.is_empty() {
@@ -339,13 +355,22 @@ fn build_mesh(
     })
 }
 
+/// What tells the faces of `smoothed`'s thin walls apart: in a clean cloud its tangent planes,
+/// in a `noisy` one the smoothing.
+fn faces(smoothed: &Smoothed, noisy: bool) -> Faces<'_> {
+    match noisy {
+        true => Faces::Smoothed(&smoothed.walls),
+        false => Faces::TangentPlanes,
+    }
+}
+
 /// `cloud`'s mesh and its guide: the mesh guided by the cloud's normals when it has them;
 /// else a first mesh, normals estimated and oriented by it (zero where they could not be, see
 /// [`oriented_normals`]), and the same tetrahedra labelled again, guided by them, unless
 /// every normal was oriented and agrees with the first mesh, which is then kept.
 fn guided_mesh(
     cloud: &PointCloud,
-    noisy: bool,
+    faces: Faces,
     options: &ReconstructOptions,
     timings: &mut Timings,
 ) -> Result<(Reconstruction, Option<Vec<Vector>>), PlanError> {
@@ -360,7 +385,7 @@ fn guided_mesh(
     };
     let first = timings.time("mesh", || tetrahedra.surface(None, &first_options))?;
     let normals = timings.time("mesh", || {
-        oriented_normals(cloud, &first.mesh, &first.vertex_source, !noisy)
+        oriented_normals(cloud, &first.mesh, &first.vertex_source, faces)
     });
     let vertex_normals = first.mesh.vertex_normals();
     let confirmed = normals.iter().all(|n| *n != Vector::zeros())

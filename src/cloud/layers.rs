@@ -1,0 +1,345 @@
+//! The two faces of a thin wall in a noisy cloud, told apart.
+//!
+//! Not in the paper, whose clouds came from meshes. Where a wall is thinner than a point's
+//! neighbourhood, both its faces lie in it; noise blurs them into one layer as thick as the
+//! wall, and a surface fitted to the whole neighbourhood runs down the wall's middle, so the
+//! smoothing folded both faces onto it: the noisy dev mug lost 26 % of its volume and the
+//! shape sorter's hollow box filled in (+313 %). Two parallel layers fit such a neighbourhood
+//! far better than one, and [`wall_faces`] finds the points where they do.
+//!
+//! The fit, for each point: a quadric height field over the principal plane, as in the
+//! smoothing, and the points split into the two clusters of their heights (1-D two-means);
+//! then, alternately, the normal refitted to the scatter of each layer about its own centroid
+//! (the whole neighbourhood's plane tilts toward the wall's thickness), one shared quadric
+//! with an offset for the second layer fitted, and each point reassigned to the nearer layer.
+//! The layers' offset over the residual spread is the separation: splitting a single noisy
+//! layer gives about 3 on 40 points, a wall four noise deviations thick about 4.5, eight
+//! about 8. Single fits scatter too much to tell these apart one by one, so a point is on a
+//! wall when the separation averaged over a wider region clears the threshold.
+//!
+//! The neighbours are the points nearest along the tangent plane, not in space: a ball
+//! centred on one face holds the other face's points only where noise brought them closer,
+//! and the fit bent toward them (on a noisy plate eight deviations thick, the faces came out
+//! 0.12 deviations inward; picked along the plane, 0.01).
+
+use std::num::NonZero;
+
+use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use nalgebra::{Matrix3, SMatrix, SVector, SymmetricEigen};
+use rayon::prelude::*;
+
+use crate::geometry::{Point, Real, Vector};
+
+use super::smooth::PrincipalFrame;
+
+/// Parameters of the search for thin walls in a noisy cloud.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WallOptions {
+    /// Points of each two-layer fit (default 40), the nearest along the tangent plane among
+    /// half as many again nearest in space.
+    pub neighbours: usize,
+    /// Points over which the separations are averaged (default 64).
+    pub region: usize,
+    /// A point is on a wall when that average exceeds this (default 3.5).
+    pub min_separation: Real,
+    /// Points a layer of the fit needs to count as a face (default 8).
+    pub min_layer: usize,
+}
+
+impl Default for WallOptions {
+    fn default() -> Self {
+        // Chosen on noisy copies of the dev objects: three holdout-sized (10,000-point) draws
+        // of each, with three seeds (9 of 270 outside 6 %, 34 without walls), and the dev
+        // set's own noisy clouds and copies. Averaging over fewer points or a threshold of
+        // 3.7 leaves walls half found, the worst case, and below 3.4 noise is taken for
+        // walls on solid objects.
+        Self {
+            neighbours: 40,
+            region: 64,
+            min_separation: 3.5,
+            min_layer: 8,
+        }
+    }
+}
+
+/// A point found on one face of a thin wall.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WallFace {
+    /// The point projected onto its face.
+    pub on_face: Point,
+    /// The face's normal, pointing away from the wall's other face.
+    pub outward: Vector,
+}
+
+/// For each of `points` (indexed by `tree`), its face when it lies on a wall thinner than its
+/// neighbourhood (see the module's notes), else `None`.
+pub fn wall_faces(
+    points: &[Point],
+    tree: &ImmutableKdTree<f64, 3>,
+    options: &WallOptions,
+) -> Vec<Option<WallFace>> {
+    let nearest = |i: usize, k: usize| {
+        let p = points[i];
+        let k = NonZero::new(k.min(points.len())).unwrap_or(NonZero::<usize>::MIN);
+        tree.query(&[p.x, p.y, p.z])
+            .nearest_n::<SquaredEuclidean<f64>>(k)
+            .execute()
+    };
+    let fits: Vec<Option<TwoLayers>> = (0..points.len())
+        .into_par_iter()
+        .map(|i| {
+            let around = nearest(i, options.neighbours * 3 / 2);
+            let mut neighbours: Vec<Point> =
+                around.iter().map(|n| points[n.item as usize]).collect();
+            let normal = PrincipalFrame::of(&neighbours).axes[0];
+            let along_plane = |q: &Point| {
+                let d = q - points[i];
+                (d - normal * d.dot(&normal)).norm_squared()
+            };
+            neighbours.sort_by(|a, b| along_plane(a).total_cmp(&along_plane(b)));
+            neighbours.truncate(options.neighbours);
+            let me = neighbours.iter().position(|q| *q == points[i])?;
+            fit_two_layers(me, &neighbours).filter(|fit| fit.smaller >= options.min_layer)
+        })
+        .collect();
+    (0..points.len())
+        .into_par_iter()
+        .map(|i| {
+            let fit = fits[i].as_ref()?;
+            let region = nearest(i, options.region);
+            let separations = region.iter().map(|n| {
+                let fit = fits[n.item as usize].as_ref();
+                fit.map_or(0.0, |f| f.separation)
+            });
+            let mean = separations.sum::<Real>() / region.len() as Real;
+            (mean > options.min_separation).then_some(WallFace {
+                on_face: fit.on_layer,
+                outward: fit.outward,
+            })
+        })
+        .collect()
+}
+
+/// A neighbourhood fitted by two parallel layers.
+struct TwoLayers {
+    /// The layers' offset over the spread of the points about them.
+    separation: Real,
+    /// The point the fit was made for, projected onto its own layer.
+    on_layer: Point,
+    /// Its layer's normal, pointing away from the other layer.
+    outward: Vector,
+    /// The points in the smaller layer.
+    smaller: usize,
+}
+
+/// Alternations of fit and reassignment, at most (they settle in two or three).
+const ROUNDS: usize = 4;
+
+/// Coefficients of the shared quadric, and the second layer's offset.
+type Coefficients = SVector<Real, 7>;
+
+/// The two-layer fit of `neighbours` for its point `me` (see the module's notes); `None` when
+/// the neighbourhood is too small or degenerate.
+fn fit_two_layers(me: usize, neighbours: &[Point]) -> Option<TwoLayers> {
+    if neighbours.len() <= Coefficients::zeros().len() {
+        return None;
+    }
+    let frame = PrincipalFrame::of(neighbours);
+    let centre = frame.centroid;
+    let radius = (neighbours.iter())
+        .map(|q| (q - centre).norm())
+        .fold(0.0, Real::max);
+    if radius <= 0.0 {
+        return None;
+    }
+    let mut normal = frame.axes[0];
+    let heights: Vec<Real> = (neighbours.iter())
+        .map(|q| (q - centre).dot(&normal))
+        .collect();
+    let mut second = two_means(&heights);
+    let mut result = None;
+    for _ in 0..ROUNDS {
+        let (n, t1, t2) = pooled_axes(neighbours, &second, normal)?;
+        normal = n;
+        let monomials = |q: &Point, in_second: bool| {
+            let d = q - centre;
+            let (u, v) = (d.dot(&t1) / radius, d.dot(&t2) / radius);
+            let offset = Real::from(u8::from(in_second));
+            Coefficients::from([1.0, u, v, u * u, u * v, v * v, offset])
+        };
+        let (mut matrix, mut rhs) = (SMatrix::<Real, 7, 7>::zeros(), Coefficients::zeros());
+        for (q, &in_second) in neighbours.iter().zip(&second) {
+            let m = monomials(q, in_second);
+            matrix += m * m.transpose();
+            rhs += m * (q - centre).dot(&normal);
+        }
+        let fit = matrix.cholesky()?.solve(&rhs);
+        let offset = fit[6];
+        let (mut squares, mut changed, mut my_residual) = (0.0, false, 0.0);
+        for (j, q) in neighbours.iter().enumerate() {
+            let to_first = (q - centre).dot(&normal) - monomials(q, false).dot(&fit);
+            let to_second = to_first - offset;
+            let in_second = to_second.abs() < to_first.abs();
+            changed |= in_second != second[j];
+            second[j] = in_second;
+            let residual = if in_second { to_second } else { to_first };
+            squares += residual * residual;
+            if j == me {
+                my_residual = residual;
+            }
+        }
+        let spread = (squares / (neighbours.len() - fit.len()) as Real).sqrt();
+        // The second layer lies `offset` along the normal from the first.
+        let away = if second[me] {
+            offset.signum()
+        } else {
+            -offset.signum()
+        };
+        let in_second = second.iter().filter(|&&s| s).count();
+        result = Some(TwoLayers {
+            separation: offset.abs() / spread.max(Real::MIN_POSITIVE),
+            on_layer: neighbours[me] - normal * my_residual,
+            outward: normal * away,
+            smaller: in_second.min(neighbours.len() - in_second),
+        });
+        if !changed {
+            break;
+        }
+    }
+    result
+}
+
+/// Which of `heights` fall in the upper of their two clusters (the split of the sorted
+/// values with the least sum of squares about the two means).
+fn two_means(heights: &[Real]) -> Vec<bool> {
+    let mut sorted = heights.to_vec();
+    sorted.sort_by(Real::total_cmp);
+    let n = sorted.len();
+    let (total, total_squares) = (sorted.iter()).fold((0.0, 0.0), |(s, q), h| (s + h, q + h * h));
+    let (mut sum, mut squares) = (0.0, 0.0);
+    let mut best = (Real::INFINITY, sorted[n / 2]);
+    for k in 1..n {
+        sum += sorted[k - 1];
+        squares += sorted[k - 1] * sorted[k - 1];
+        let (below, above) = (k as Real, (n - k) as Real);
+        let within = (squares - sum * sum / below)
+            + ((total_squares - squares) - (total - sum).powi(2) / above);
+        if within < best.0 {
+            best = (within, 0.5 * (sorted[k - 1] + sorted[k]));
+        }
+    }
+    heights.iter().map(|&h| h > best.1).collect()
+}
+
+/// The principal axes of the points' scatter about their own layer's centroid, the normal
+/// first (turned to `previous`'s side); `None` when a layer is empty.
+fn pooled_axes(
+    points: &[Point],
+    second: &[bool],
+    previous: Vector,
+) -> Option<(Vector, Vector, Vector)> {
+    let centroid = |layer: bool| {
+        let members: Vec<_> = (points.iter().zip(second))
+            .filter(|&(_, &s)| s == layer)
+            .map(|(q, _)| q.coords)
+            .collect();
+        (!members.is_empty()).then(|| members.iter().sum::<Vector>() / members.len() as Real)
+    };
+    let (first_centroid, second_centroid) = (centroid(false)?, centroid(true)?);
+    let scatter = (points.iter().zip(second)).fold(Matrix3::zeros(), |s, (q, &in_second)| {
+        let d = q.coords
+            - match in_second {
+                true => second_centroid,
+                false => first_centroid,
+            };
+        s + d * d.transpose()
+    });
+    let eigen = SymmetricEigen::new(scatter);
+    let mut order = [0, 1, 2];
+    order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
+    let axis = |i: usize| eigen.eigenvectors.column(order[i]).into_owned();
+    let normal = match axis(0).dot(&previous) < 0.0 {
+        true => -axis(0),
+        false => axis(0),
+    };
+    let t1 = axis(1);
+    Some((normal, t1, normal.cross(&t1)))
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, Normal, UnitSphere};
+
+    use super::*;
+    use crate::geometry::{TriMesh, kd_tree, surface_sample};
+
+    /// Noise of deviation `sigma` on every coordinate of `points`.
+    fn jittered(points: &[Point], sigma: Real, seed: u64) -> Vec<Point> {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let noise = Normal::new(0.0, sigma).unwrap();
+        (points.iter())
+            .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
+            .collect()
+    }
+
+    #[test]
+    fn both_faces_of_a_noisy_plate_are_found_and_kept_apart() {
+        // A 0.1 × 0.1 plate six noise deviations thick, 2,000 samples about 3 mm apart: each
+        // point's 40 neighbours span both faces.
+        let (sigma, thickness) = (0.0005, 0.003);
+        let plate = TriMesh::cuboid(Point::origin(), Point::new(0.1, 0.1, thickness));
+        let truth = surface_sample(&plate, 2000, 1).unwrap();
+        let noisy = jittered(truth.points(), sigma, 2);
+        let faces = wall_faces(&noisy, &kd_tree(&noisy), &WallOptions::default());
+        // Away from the plate's rim, on the two large faces.
+        let (mut inner, mut found, mut outward, mut offsets) = (0, 0, 0, Vec::new());
+        for (p, face) in truth.points().iter().zip(&faces) {
+            if !(0.01..0.09).contains(&p.x) || !(0.01..0.09).contains(&p.y) {
+                continue;
+            }
+            inner += 1;
+            let top = p.z > thickness / 2.0;
+            let Some(face) = face else { continue };
+            found += 1;
+            outward += usize::from((face.outward.z > 0.0) == top);
+            let out_of_face = match top {
+                true => face.on_face.z - thickness,
+                false => -face.on_face.z,
+            };
+            offsets.push(out_of_face / sigma);
+        }
+        assert!(
+            found as Real >= 0.9 * inner as Real,
+            "{found} of {inner} on walls"
+        );
+        assert!(
+            outward as Real >= 0.99 * found as Real,
+            "{outward} of {found} outward"
+        );
+        let mean = offsets.iter().sum::<Real>() / offsets.len() as Real;
+        let rms = (offsets.iter().map(|d| d * d).sum::<Real>() / offsets.len() as Real).sqrt();
+        // Unbiased (a ball of neighbours put the faces 0.1 deviations inward), and smoothed.
+        assert!(mean.abs() < 0.05, "faces {mean:+.3} deviations outward");
+        assert!(rms < 0.6, "{rms:.3} deviations off the faces");
+    }
+
+    #[test]
+    fn a_single_noisy_layer_is_rarely_taken_for_a_wall() {
+        // Unit spheres with the dev set's noise (0.5 % of the diagonal), six draws. Noise
+        // alone now and then splits a region into two layers (one draw: 53 points); all the
+        // six together, under 1 %. (A first version, averaging over 16 points with 32 picked
+        // in a ball, put 66 of the dev sphere's 2,014 noisy points on walls.)
+        let mut found = 0;
+        for seed in 3..9 {
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+            let points: Vec<Point> = (0..2000)
+                .map(|_| Point::from(Vector::from(UnitSphere.sample(&mut rng))))
+                .collect();
+            let noisy = jittered(&points, 0.005 * 2.0 * 3.0_f64.sqrt(), seed + 10);
+            let faces = wall_faces(&noisy, &kd_tree(&noisy), &WallOptions::default());
+            found += faces.iter().flatten().count();
+        }
+        assert!(found <= 120, "{found} of 12,000 on walls");
+    }
+}
