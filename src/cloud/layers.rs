@@ -78,37 +78,54 @@ pub fn wall_faces(
     tree: &ImmutableKdTree<f64, 3>,
     options: &WallOptions,
 ) -> Vec<Option<WallFace>> {
-    let nearest = |i: usize, k: usize| {
-        let p = points[i];
-        let k = NonZero::new(k.min(points.len())).unwrap_or(NonZero::<usize>::MIN);
-        tree.query(&[p.x, p.y, p.z])
-            .nearest_n::<SquaredEuclidean<f64>>(k)
-            .execute()
+    // One query serves both: the fit's candidates are the nearest of the region.
+    let k = NonZero::new(
+        (options.neighbours * 3 / 2)
+            .max(options.region)
+            .min(points.len()),
+    );
+    let Some(k) = k else {
+        return Vec::new();
     };
-    let fits: Vec<Option<TwoLayers>> = (0..points.len())
+    let (regions, fits): (Vec<Vec<u32>>, Vec<Option<TwoLayers>>) = (0..points.len())
         .into_par_iter()
         .map(|i| {
-            let around = nearest(i, options.neighbours * 3 / 2);
-            let mut neighbours: Vec<Point> =
-                around.iter().map(|n| points[n.item as usize]).collect();
-            let normal = PrincipalFrame::of(&neighbours).axes[0];
-            let along_plane = |q: &Point| {
-                let d = q - points[i];
-                (d - normal * d.dot(&normal)).norm_squared()
-            };
-            neighbours.sort_by(|a, b| along_plane(a).total_cmp(&along_plane(b)));
-            neighbours.truncate(options.neighbours);
-            let me = neighbours.iter().position(|q| *q == points[i])?;
-            fit_two_layers(me, &neighbours).filter(|fit| fit.smaller >= options.min_layer)
+            let p = points[i];
+            let region: Vec<u32> = (tree.query(&[p.x, p.y, p.z]))
+                .nearest_n::<SquaredEuclidean<f64>>(k)
+                .execute()
+                .iter()
+                .map(|n| n.item)
+                .collect();
+            let candidates = &region[..(options.neighbours * 3 / 2).min(region.len())];
+            let candidates: Vec<Point> = candidates.iter().map(|&j| points[j as usize]).collect();
+            let normal = PrincipalFrame::of(&candidates).axes[0];
+            let mut along_plane: Vec<(Real, usize)> = (candidates.iter().enumerate())
+                .map(|(j, q)| {
+                    let d = q - p;
+                    ((d - normal * d.dot(&normal)).norm_squared(), j)
+                })
+                .collect();
+            let keep = options.neighbours.min(along_plane.len());
+            if keep < along_plane.len() {
+                along_plane.select_nth_unstable_by(keep, |a, b| a.0.total_cmp(&b.0));
+            }
+            let neighbours: Vec<Point> = along_plane[..keep]
+                .iter()
+                .map(|&(_, j)| candidates[j])
+                .collect();
+            let fit = (neighbours.iter().position(|q| *q == p))
+                .and_then(|me| fit_two_layers(me, &neighbours))
+                .filter(|fit| fit.smaller >= options.min_layer);
+            let region = region[..options.region.min(region.len())].to_vec();
+            (region, fit)
         })
-        .collect();
-    (0..points.len())
-        .into_par_iter()
-        .map(|i| {
-            let fit = fits[i].as_ref()?;
-            let region = nearest(i, options.region);
-            let separations = region.iter().map(|n| {
-                let fit = fits[n.item as usize].as_ref();
+        .unzip();
+    (regions.par_iter().zip(&fits))
+        .map(|(region, fit)| {
+            let fit = fit.as_ref()?;
+            let separations = region.iter().map(|&j| {
+                let fit = fits[j as usize].as_ref();
                 fit.map_or(0.0, |f| f.separation)
             });
             let mean = separations.sum::<Real>() / region.len() as Real;
