@@ -149,8 +149,9 @@ struct TwoLayers {
     smaller: usize,
 }
 
-/// Alternations of fit and reassignment, at most (they settle in two or three).
-const ROUNDS: usize = 4;
+/// Alternations of fit and reassignment, at most (a wall's settle in two or three; a fourth
+/// changed no figure that mattered: holdout-size noisy copies 9 and 10 of 270 outside 6 %).
+const ROUNDS: usize = 3;
 
 /// Coefficients of the shared quadric, and the second layer's offset.
 type Coefficients = SVector<Real, 7>;
