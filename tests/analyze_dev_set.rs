@@ -179,9 +179,9 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
     // The issue asks for all within 6 %. The walls of the shape sorter and the servo horn are
     // 4 noise deviations thick (0.5 % of the object's size), the mug's and the differential
     // carrier's 8: their two faces' noise layers meet. The smoothing tells them apart (it
-    // merged them, and the four were 26 % to 313 % off); the shape sorter (+7 %) and the
-    // carrier (-9 %, whose thin ribs are not all found) stay outside.
-    assert!(outside.len() <= 2, "{outside:?}");
+    // merged them, and the four were 26 % to 313 % off); the carrier (-6.3 %, whose thin ribs
+    // are not all found) stays outside.
+    assert!(outside.len() <= 1, "{outside:?}");
 }
 
 #[test]
@@ -216,7 +216,7 @@ fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
     );
     // Outside: copies of the objects whose walls are 4–8 noise deviations thick (see the test
     // above); before their faces were told apart, both copies of all four (8 of 60).
-    assert!(outside.len() <= 3, "{outside:?}");
+    assert!(outside.len() <= 2, "{outside:?}");
     assert!(median_error <= 0.02);
 }
 

@@ -49,7 +49,7 @@ pub struct WallOptions {
 impl Default for WallOptions {
     fn default() -> Self {
         // Chosen on noisy copies of the dev objects: three holdout-sized (10,000-point) draws
-        // of each, with three seeds (9 of 270 outside 6 %, 34 without walls), and the dev
+        // of each, with three seeds (10 of 270 outside 6 %, 34 without walls), and the dev
         // set's own noisy clouds and copies. Averaging over fewer points or a threshold of
         // 3.7 leaves walls half found, the worst case, and below 3.4 noise is taken for
         // walls on solid objects.
@@ -149,7 +149,7 @@ struct TwoLayers {
     smaller: usize,
 }
 
-/// Alternations of fit and reassignment, at most (a wall's settle in two or three; a fourth
+/// Alternations of fit and reassignment, at most (a wall's fits settle in two or three; a fourth
 /// changed no figure that mattered: holdout-size noisy copies 9 and 10 of 270 outside 6 %).
 const ROUNDS: usize = 3;
 
