@@ -7,15 +7,16 @@
 //! shape sorter's hollow box filled in (+313 %). Two parallel layers fit such a neighbourhood
 //! far better than one, and [`wall_faces`] finds the points where they do.
 //!
-//! The fit, for each point: a quadric height field over the principal plane, as in the
-//! smoothing, and the points split into the two clusters of their heights (1-D two-means);
-//! then, alternately, the normal refitted to the scatter of each layer about its own centroid
-//! (the whole neighbourhood's plane tilts toward the wall's thickness), one shared quadric
-//! with an offset for the second layer fitted, and each point reassigned to the nearer layer.
-//! The layers' offset over the residual spread is the separation: splitting a single noisy
-//! layer gives about 3 on 40 points, a wall four noise deviations thick about 4.5, eight
-//! about 8. Single fits scatter too much to tell these apart one by one, so a point is on a
-//! wall when the separation averaged over a wider region clears the threshold.
+//! The fit, for each point: the heights of its neighbours above their principal plane split
+//! into two clusters (1-D two-means); then, alternately, the normal refitted to the scatter
+//! of each layer about its own centroid (the whole neighbourhood's plane tilts toward the
+//! wall's thickness), one shared quadric height field with an offset for the second layer
+//! fitted, and each point reassigned to the nearer layer. The layers' offset over the
+//! residual spread is the separation: for ideal fits (simulated on 32 points), splitting a
+//! single noisy layer gives about 3, a wall 4.3 noise deviations thick (the shape sorter's)
+//! about 4.7, eight about 8.3. Single fits scatter too much to tell these apart one by one,
+//! so a point is on a wall when the separation averaged over a wider region clears the
+//! threshold.
 //!
 //! The neighbours are the points nearest along the tangent plane, not in space: a ball
 //! centred on one face holds the other face's points only where noise brought them closer,
@@ -64,16 +65,16 @@ impl Default for WallOptions {
 
 /// A point found on one face of a thin wall.
 #[derive(Debug, Clone, PartialEq)]
-pub struct WallFace {
+pub(super) struct WallFace {
     /// The point projected onto its face.
-    pub on_face: Point,
+    pub(super) on_face: Point,
     /// The face's normal, pointing away from the wall's other face.
-    pub outward: Vector,
+    pub(super) outward: Vector,
 }
 
 /// For each of `points` (indexed by `tree`), its face when it lies on a wall thinner than its
 /// neighbourhood (see the module's notes), else `None`.
-pub fn wall_faces(
+pub(super) fn wall_faces(
     points: &[Point],
     tree: &ImmutableKdTree<f64, 3>,
     options: &WallOptions,
@@ -149,8 +150,9 @@ struct TwoLayers {
     smaller: usize,
 }
 
-/// Alternations of fit and reassignment, at most (a wall's fits settle in two or three; a fourth
-/// changed no figure that mattered: holdout-size noisy copies 9 and 10 of 270 outside 6 %).
+/// Alternations of fit and reassignment, at most (a wall's fits settle in two or three; with
+/// four, 9 of 270 holdout-size noisy copies were outside 6 %, with three 10, and smoothing
+/// the noisy dev duck took 18 ms, not 20).
 const ROUNDS: usize = 3;
 
 /// Coefficients of the shared quadric, and the second layer's offset.
@@ -337,7 +339,7 @@ mod tests {
         );
         let mean = offsets.iter().sum::<Real>() / offsets.len() as Real;
         let rms = (offsets.iter().map(|d| d * d).sum::<Real>() / offsets.len() as Real).sqrt();
-        // Unbiased (a ball of neighbours put the faces 0.1 deviations inward), and smoothed.
+        // Unbiased (a ball of neighbours put them 0.08 deviations inward), and smoothed.
         assert!(mean.abs() < 0.05, "faces {mean:+.3} deviations outward");
         assert!(rms < 0.6, "{rms:.3} deviations off the faces");
     }

@@ -84,7 +84,6 @@ pub fn oriented_normals(
     vertex_source: &[u32],
     faces: Faces,
 ) -> Vec<Vector> {
-    let noise_free = matches!(faces, Faces::TangentPlanes);
     let points = cloud.points();
     let tree = kd_tree(points);
     let k = NonZero::new(NEIGHBOURS.min(points.len())).unwrap_or(NonZero::<usize>::MIN);
@@ -201,7 +200,7 @@ pub fn oriented_normals(
             },
         };
     }
-    if noise_free {
+    if let Faces::TangentPlanes = faces {
         turn_by_neighbours(&mut normals, &nearest, points, &axes, &evidence);
     }
     normals

@@ -261,7 +261,6 @@ fn build_mesh(
             walls: Vec::new(),
         },
     };
-
     let (samples, measured) = if sparse {
         // Paper II-B2: mesh the sparse cloud, subdivide its triangles, then decimate.
         let measured = smoothed(clean, timings);
