@@ -375,4 +375,43 @@ mod tests {
             "{as_if_noisy} of 2000 outward without the walls"
         );
     }
+
+    #[test]
+    fn both_faces_of_a_noisy_plate_face_outward_by_the_walls_the_smoothing_found() {
+        // A 0.1 × 0.1 plate six noise deviations thick, 2,000 noisy samples about 3 mm apart.
+        // (Without the walls, no patch is oriented: 0 outward.)
+        let (sigma, thickness) = (0.0005, 0.003);
+        let plate = TriMesh::cuboid(Point::origin(), Point::new(0.1, 0.1, thickness));
+        let sampled = surface_sample(&plate, 2000, 1).unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+        let noise = Normal::new(0.0, sigma).unwrap();
+        let points = (sampled.points().iter())
+            .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
+            .collect();
+        let smoothed = smooth(
+            &PointCloud::new(points, None).unwrap(),
+            &SmoothOptions::default(),
+        );
+        let options = ReconstructOptions {
+            min_confidence: 0.0,
+            ..Default::default()
+        };
+        let first = reconstruct(&smoothed.cloud, &options).unwrap();
+        let outward = |faces| {
+            let normals =
+                oriented_normals(&smoothed.cloud, &first.mesh, &first.vertex_source, faces);
+            let truth = sampled.normals().unwrap();
+            let right = normals.iter().zip(truth).filter(|(n, t)| n.dot(t) > 0.9);
+            right.count()
+        };
+        let (walls, without) = (
+            outward(Faces::Smoothed(&smoothed.walls)),
+            outward(Faces::Smoothed(&[])),
+        );
+        assert!(walls >= 1800, "{walls} of 2000 outward");
+        assert!(
+            without < 1000,
+            "{without} of 2000 outward without the walls"
+        );
+    }
 }
