@@ -259,11 +259,12 @@ fn pooled_axes(
     previous: Vector,
 ) -> Option<(Vector, Vector, Vector)> {
     let centroid = |layer: bool| {
-        let members: Vec<_> = (points.iter().zip(second))
+        let (sum, count) = (points.iter().zip(second))
             .filter(|&(_, &s)| s == layer)
-            .map(|(q, _)| q.coords)
-            .collect();
-        (!members.is_empty()).then(|| members.iter().sum::<Vector>() / members.len() as Real)
+            .fold((Vector::zeros(), 0), |(sum, count), (q, _)| {
+                (sum + q.coords, count + 1)
+            });
+        (count > 0).then(|| sum / count as Real)
     };
     let (first_centroid, second_centroid) = (centroid(false)?, centroid(true)?);
     let scatter = (points.iter().zip(second)).fold(Matrix3::zeros(), |s, (q, &in_second)| {

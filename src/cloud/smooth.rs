@@ -202,14 +202,19 @@ pub struct Smoothed {
     pub walls: Vec<Option<Vector>>,
 }
 
+impl Smoothed {
+    /// `cloud` as it is, with no wall found.
+    pub fn unchanged(cloud: PointCloud) -> Self {
+        let walls = vec![None; cloud.len()];
+        Self { cloud, walls }
+    }
+}
+
 /// The cloud with every point projected onto its local quadric (of
 /// [`SmoothOptions::fit_neighbours`] points), for a cloud found [`is_noisy`]; in a cloud
 /// without normals, a point on one face of a thin wall is projected onto that face instead.
 pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> Smoothed {
-    let unchanged = || Smoothed {
-        cloud: cloud.clone(),
-        walls: vec![None; cloud.len()],
-    };
+    let unchanged = || Smoothed::unchanged(cloud.clone());
     let Some(fit) = NonZero::new(options.fit_neighbours.min(cloud.len())) else {
         return unchanged();
     };

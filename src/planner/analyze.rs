@@ -256,10 +256,7 @@ fn build_mesh(
     let sparse = (clean.len() as Real) < target * (1.0 - options.decimate.tolerance);
     let smoothed = |cloud: &PointCloud, timings: &mut Timings| match noisy {
         true => timings.time("denoise", || smooth(cloud, &options.smooth)),
-        false => Smoothed {
-            cloud: cloud.clone(),
-            walls: Vec::new(),
-        },
+        false => Smoothed::unchanged(cloud.clone()),
     };
     let (samples, measured) = if sparse {
         // Paper II-B2: mesh the sparse cloud, subdivide its triangles, then decimate.
@@ -292,11 +289,7 @@ fn build_mesh(
         let samples = timings.time("decimate", || {
             decimate(&dense, hull_area, !noisy, &options.decimate)
         });
-        let interpolated = Smoothed {
-            cloud: samples,
-            walls: Vec::new(),
-        };
-        (interpolated, Some(measured.cloud))
+        (Smoothed::unchanged(samples), Some(measured.cloud))
     } else {
         let decimated = timings.time("decimate", || {
             decimate(clean, hull_area, !noisy, &options.decimate)
