@@ -13,7 +13,8 @@ use crate::geometry::{
     convex_hull_with_sources, normal_hull,
 };
 use crate::reconstruct::{
-    ReconstructError, ReconstructOptions, Reconstruction, Tetrahedralization, confidence,
+    ESTIMATED_GUIDE_WEIGHT, ReconstructError, ReconstructOptions, Reconstruction,
+    Tetrahedralization, confidence,
 };
 use crate::segment::{SegmentOptions, Segmentation, segment};
 
@@ -258,12 +259,21 @@ fn build_mesh(
         true => timings.time("denoise", || smooth(cloud, &options.smooth)),
         false => Smoothed::unchanged(cloud.clone()),
     };
+    // Only measured normals on a noise-free cloud outweigh the balls in the labelling (the
+    // interpolated points' normals are the rough mesh's guide: measured or estimated).
+    let reconstruct = match clean.normals().is_some() && !noisy {
+        true => options.reconstruct.clone(),
+        false => ReconstructOptions {
+            guide_weight: ESTIMATED_GUIDE_WEIGHT,
+            ..options.reconstruct.clone()
+        },
+    };
     let (samples, measured) = if sparse {
         // Paper II-B2: mesh the sparse cloud, subdivide its triangles, then decimate.
         let measured = smoothed(clean, timings);
         let rough_options = ReconstructOptions {
             min_confidence: 0.0,
-            ..options.reconstruct.clone()
+            ..reconstruct.clone()
         };
         let faces = faces(&measured, noisy);
         let (rough, guide) = guided_mesh(&measured.cloud, faces, &rough_options, timings)?;
@@ -301,7 +311,7 @@ fn build_mesh(
     let (mut built, mut guide) = guided_mesh(
         &samples.cloud,
         faces(&samples, noisy),
-        &options.reconstruct,
+        &reconstruct,
         timings,
     )?;
     let samples = samples.cloud;
@@ -318,8 +328,8 @@ fn build_mesh(
         let kept = samples.select(&keep);
         guide = guide.map(|g| keep.iter().map(|&i| g[i]).collect());
         built = timings.time("mesh", || {
-            let tetrahedra = Tetrahedralization::new(kept.points(), &options.reconstruct)?;
-            tetrahedra.surface(guide.as_deref(), &options.reconstruct)
+            let tetrahedra = Tetrahedralization::new(kept.points(), &reconstruct)?;
+            tetrahedra.surface(guide.as_deref(), &reconstruct)
         })?;
         kept
     };
@@ -336,7 +346,7 @@ fn build_mesh(
                 &mesh,
                 &[],
                 measured.points(),
-                options.reconstruct.confidence_tolerance,
+                reconstruct.confidence_tolerance,
             )
         });
     }

@@ -5,7 +5,8 @@
 //! ([`intersection_cosine`] near 1) are on the same side of the surface, two that barely touch
 //! (near −1) are on opposite sides, and the two poles of one sample are on opposite sides.
 //! When the cloud has normals, each tetrahedron also gets a prior: whether its centroid lies
-//! behind or in front of its vertices' tangent planes. The tetrahedron with the clearest
+//! behind or in front of its vertices' tangent planes, `weight` times as strong as the cosine
+//! of its balls (see [`super::ReconstructOptions::guide_weight`]). The tetrahedron with the clearest
 //! evidence is labelled first, so doubtful ones (slivers flat on the surface) are decided last,
 //! by their confident neighbours.
 
@@ -60,13 +61,15 @@ impl Ord for Entry {
 }
 
 /// Labels every tetrahedron of `delaunay`; vertices at and above `n_samples` are the shield's
-/// and the enclosing tetrahedron's.
+/// and the enclosing tetrahedron's. `normals` guide the labels with the `weight` of their
+/// votes.
 pub fn label(
     delaunay: &Delaunay3,
     balls: &[Ball],
     poles: &[Option<Poles>],
     n_samples: usize,
     normals: Option<&[Vector]>,
+    weight: Real,
 ) -> Vec<Label> {
     let n = delaunay.tets.len();
     // Evidence for each side, the strongest single piece (as in the Power Crust).
@@ -100,6 +103,7 @@ pub fn label(
             if vote == 0.0 {
                 continue;
             }
+            let vote = weight * vote;
             if vote < 0.0 {
                 inside[t] = -vote;
             } else {

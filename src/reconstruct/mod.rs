@@ -27,7 +27,8 @@ use crate::geometry::{Delaunay3, DelaunayError, Point, PointCloud, TriMesh, Vect
 
 pub use confidence::confidence;
 
-/// Parameters of the reconstruction; the defaults are the paper's.
+/// Parameters of the reconstruction; the defaults are the paper's, but the guide's weight,
+/// which is ours.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReconstructOptions {
     /// Meshes that represent fewer than this fraction of the points are rejected
@@ -38,7 +39,22 @@ pub struct ReconstructOptions {
     pub confidence_tolerance: f64,
     /// Number of shield points around the cloud (default 256).
     pub shield_points: usize,
+    /// How far a guide's vote outweighs the balls' evidence in the labelling (which is at
+    /// most 1 a face). The default, 100, is for measured normals on a noise-free cloud: their
+    /// tangent planes then decide every tetrahedron they agree on by more than 1 %, and the
+    /// balls only the doubtful ones. Where a wall is thinner than the sampling, balls reach
+    /// through it and outvoted the normals: at weight 1 the 800-point shape sorter and servo
+    /// horn swelled by 10–15 %, tetrahedra bridging their walls and holes labelled inside.
+    /// Estimated normals, and those of a noisy cloud, whose tetrahedra are as noisy as its
+    /// points, weigh as much as the balls: [`ESTIMATED_GUIDE_WEIGHT`].
+    pub guide_weight: f64,
 }
+
+/// [`ReconstructOptions::guide_weight`] for normals that were estimated, or measured on a
+/// noisy cloud: at 10, the thin walls of the 1,500-point rescans without normals, where
+/// some estimated normals are wrong, swelled by up to 14 % instead of 9 %; at 100, the noisy
+/// clouds' walls by up to 27 %.
+pub const ESTIMATED_GUIDE_WEIGHT: f64 = 1.0;
 
 impl Default for ReconstructOptions {
     fn default() -> Self {
@@ -46,6 +62,7 @@ impl Default for ReconstructOptions {
             min_confidence: 0.90,
             confidence_tolerance: 0.01,
             shield_points: 256,
+            guide_weight: 100.0,
         }
     }
 }
@@ -132,7 +149,14 @@ impl Tetrahedralization {
         let started = Instant::now();
         let (delaunay, n_samples) = (&self.delaunay, self.n_samples);
         let is_sample = |v: u32| (v as usize) < n_samples;
-        let mut labels = labelling::label(delaunay, &self.spheres, &self.poles, n_samples, guide);
+        let mut labels = labelling::label(
+            delaunay,
+            &self.spheres,
+            &self.poles,
+            n_samples,
+            guide,
+            options.guide_weight,
+        );
         manifold::make_manifold(delaunay, &mut labels, is_sample);
         let (mesh, vertex_source) = boundary::boundary_mesh(delaunay, &labels);
         if mesh.faces.is_empty() {
