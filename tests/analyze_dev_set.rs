@@ -156,9 +156,12 @@ fn full_clouds_without_normals_keep_the_volume() {
     eprintln!(
         "full without normals: outside 3 %: {outside:?}; over 6 %: {over_six}; median volume error {median_error:.4}"
     );
-    // The servo horn, a plate with holes 0.8 of the sampling thick, is still +8 %.
-    assert!(outside.len() <= 3 && over_six <= 1, "{outside:?}");
-    assert!(median_error <= 0.015);
+    // The servo horn, a plate with holes 0.8 of the sampling thick, is still +7 %. The
+    // estimated normals outweigh the balls in the labelling as measured ones do
+    // (`ReconstructOptions::guide_weight`); at equal weight the shape sorter was +4.3 %, the
+    // differential carrier -3.3 %, the servo horn +8.1 %, and the median 1.2 %.
+    assert!(outside.len() <= 1 && over_six <= 1, "{outside:?}");
+    assert!(median_error <= 0.01);
 }
 
 #[test]

@@ -13,7 +13,7 @@ use crate::geometry::{
     convex_hull_with_sources, normal_hull,
 };
 use crate::reconstruct::{
-    ESTIMATED_GUIDE_WEIGHT, ReconstructError, ReconstructOptions, Reconstruction,
+    DOUBTFUL_GUIDE_WEIGHT, ReconstructError, ReconstructOptions, Reconstruction,
     Tetrahedralization, confidence,
 };
 use crate::segment::{SegmentOptions, Segmentation, segment};
@@ -259,12 +259,14 @@ fn build_mesh(
         true => timings.time("denoise", || smooth(cloud, &options.smooth)),
         false => Smoothed::unchanged(cloud.clone()),
     };
-    // Only measured normals on a noise-free cloud outweigh the balls in the labelling (the
-    // interpolated points' normals are the rough mesh's guide: measured or estimated).
-    let reconstruct = match clean.normals().is_some() && !noisy {
+    // The normals outweigh the balls in the labelling when the cloud is free of noise and
+    // they were measured, or estimated on the decimated cloud; estimated on a sparse cloud
+    // (which the interpolated points' normals then follow) they weigh as much as the balls.
+    let trusted = !noisy && (clean.normals().is_some() || !sparse);
+    let reconstruct = match trusted {
         true => options.reconstruct.clone(),
         false => ReconstructOptions {
-            guide_weight: ESTIMATED_GUIDE_WEIGHT,
+            guide_weight: DOUBTFUL_GUIDE_WEIGHT,
             ..options.reconstruct.clone()
         },
     };

@@ -40,21 +40,21 @@ pub struct ReconstructOptions {
     /// Number of shield points around the cloud (default 256).
     pub shield_points: usize,
     /// How far a guide's vote outweighs the balls' evidence in the labelling (which is at
-    /// most 1 a face). The default, 100, is for measured normals on a noise-free cloud: their
-    /// tangent planes then decide every tetrahedron they agree on by more than 1 %, and the
-    /// balls only the doubtful ones. Where a wall is thinner than the sampling, balls reach
-    /// through it and outvoted the normals: at weight 1 the 800-point shape sorter and servo
-    /// horn swelled by 10–15 %, tetrahedra bridging their walls and holes labelled inside.
-    /// Estimated normals, and those of a noisy cloud, whose tetrahedra are as noisy as its
-    /// points, weigh as much as the balls: [`ESTIMATED_GUIDE_WEIGHT`].
+    /// most 1 a face). The default, 100, is for normals on a noise-free cloud: their tangent
+    /// planes then decide every tetrahedron they agree on by more than 1 %, and the balls only
+    /// the doubtful ones. Where a wall is thinner than the sampling, balls reach through it and
+    /// outvoted the normals: at weight 1 the 800-point shape sorter and servo horn swelled by
+    /// 10–15 %, tetrahedra bridging their walls and holes labelled inside. Guides that are
+    /// wrong about as often as the balls get [`DOUBTFUL_GUIDE_WEIGHT`].
     pub guide_weight: f64,
 }
 
-/// [`ReconstructOptions::guide_weight`] for normals that were estimated, or measured on a
-/// noisy cloud: at 10, the thin walls of the 1,500-point rescans without normals, where
-/// some estimated normals are wrong, swelled by up to 14 % instead of 9 %; at 100, the noisy
-/// clouds' walls by up to 27 %.
-pub const ESTIMATED_GUIDE_WEIGHT: f64 = 1.0;
+/// [`ReconstructOptions::guide_weight`] for the normals of a noisy cloud, whose tetrahedra
+/// are as noisy as its points (at 100, the walls of the noisy servo horn swelled by up to
+/// 27 %), and for normals estimated on a sparse cloud, which the interpolation copies onto
+/// every point it adds (at 10, the 1,500-point rescans of the servo horn swelled by up to
+/// 14 % instead of 9 %).
+pub const DOUBTFUL_GUIDE_WEIGHT: f64 = 1.0;
 
 impl Default for ReconstructOptions {
     fn default() -> Self {
