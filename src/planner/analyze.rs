@@ -263,7 +263,7 @@ fn build_mesh(
     // they were measured, or estimated on the decimated cloud; estimated on a sparse cloud
     // (which the interpolated points' normals then follow) they weigh as much as the balls.
     let trusted = !noisy && (clean.normals().is_some() || !sparse);
-    let reconstruct = match trusted {
+    let mesh_options = match trusted {
         true => options.reconstruct.clone(),
         false => ReconstructOptions {
             guide_weight: DOUBTFUL_GUIDE_WEIGHT,
@@ -275,7 +275,7 @@ fn build_mesh(
         let measured = smoothed(clean, timings);
         let rough_options = ReconstructOptions {
             min_confidence: 0.0,
-            ..reconstruct.clone()
+            ..mesh_options.clone()
         };
         let faces = faces(&measured, noisy);
         let (rough, guide) = guided_mesh(&measured.cloud, faces, &rough_options, timings)?;
@@ -313,7 +313,7 @@ fn build_mesh(
     let (mut built, mut guide) = guided_mesh(
         &samples.cloud,
         faces(&samples, noisy),
-        &reconstruct,
+        &mesh_options,
         timings,
     )?;
     let samples = samples.cloud;
@@ -330,8 +330,8 @@ fn build_mesh(
         let kept = samples.select(&keep);
         guide = guide.map(|g| keep.iter().map(|&i| g[i]).collect());
         built = timings.time("mesh", || {
-            let tetrahedra = Tetrahedralization::new(kept.points(), &reconstruct)?;
-            tetrahedra.surface(guide.as_deref(), &reconstruct)
+            let tetrahedra = Tetrahedralization::new(kept.points(), &mesh_options)?;
+            tetrahedra.surface(guide.as_deref(), &mesh_options)
         })?;
         kept
     };
@@ -348,7 +348,7 @@ fn build_mesh(
                 &mesh,
                 &[],
                 measured.points(),
-                reconstruct.confidence_tolerance,
+                mesh_options.confidence_tolerance,
             )
         });
     }

@@ -6,9 +6,9 @@
 //! (near −1) are on opposite sides, and the two poles of one sample are on opposite sides.
 //! When the cloud has normals, each tetrahedron also gets a prior: whether its centroid lies
 //! behind or in front of its vertices' tangent planes, `weight` times as strong as the cosine
-//! of its balls (see [`super::ReconstructOptions::guide_weight`]). The tetrahedron with the clearest
-//! evidence is labelled first, so doubtful ones (slivers flat on the surface) are decided last,
-//! by their confident neighbours.
+//! of its balls (see [`super::ReconstructOptions::guide_weight`]). The tetrahedron with the
+//! clearest evidence is labelled first, so doubtful ones (slivers flat on the surface) are
+//! decided last, by their confident neighbours.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;

@@ -234,4 +234,30 @@ mod tests {
         );
         assert!(built.confidence > 0.99);
     }
+
+    #[test]
+    fn measured_normals_outweighing_the_balls_keep_a_thin_plate() {
+        // A plate under a third of the sampling thick (800 points, 0.07 apart, on a
+        // 1 × 1 × 0.02 plate): balls reach through it.
+        let plate = TriMesh::cuboid(Point::origin(), Point::new(1.0, 1.0, 0.02));
+        let truth = MassProperties::of(&plate).unwrap().volume;
+        let cloud = crate::geometry::surface_sample(&plate, 800, 0).unwrap();
+        let error = |guide_weight| {
+            let options = ReconstructOptions {
+                guide_weight,
+                ..Default::default()
+            };
+            let built = reconstruct(&cloud, &options).unwrap();
+            assert!(built.mesh.topology().is_closed_manifold());
+            MassProperties::of(&built.mesh).unwrap().volume / truth - 1.0
+        };
+        let (doubtful, trusted) = (error(DOUBTFUL_GUIDE_WEIGHT), error(100.0));
+        // Here -6.8 % and -5.2 % (on eight samples, -5.4 to -7.4 % and -3.3 to -5.2 %: what
+        // is left is the chords along the rims).
+        assert!(trusted.abs() < 0.06, "{trusted:+.4}");
+        assert!(
+            trusted.abs() < doubtful.abs() - 0.01,
+            "{trusted:+.4} {doubtful:+.4}"
+        );
+    }
 }
