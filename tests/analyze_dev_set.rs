@@ -300,6 +300,11 @@ fn rescans_scale_the_volume_by_the_cube_and_follow_the_rotation() {
         if (volume_ratio - 1.0).abs() >= 0.06 {
             off.push(format!("{id} volume ratio {volume_ratio:.3}"));
         }
+        // The rescan's own true volume too: a ratio can hide an error the original shares.
+        let truth_error = moved.object.volume / rescan["volume"].as_f64().unwrap() - 1.0;
+        if truth_error.abs() >= 0.06 {
+            off.push(format!("{id} volume against its truth {truth_error:+.3}"));
+        }
         if com_error >= 0.01 {
             off.push(format!("{id} centre of mass {com_error:.4}"));
             continue;
