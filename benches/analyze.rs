@@ -53,36 +53,24 @@ fn benches(c: &mut Criterion) {
                 )
             })
         });
-        group.bench_function(format!("analyze {id}, 10000 points"), |b| {
-            b.iter(|| {
-                analyze(
-                    black_box(&dense),
-                    &AnalyzeOptions::default(),
-                    &Cancel::new(),
-                )
-            })
-        });
         // Without normals (a scan without normal estimation): a first labelling, estimated
         // normals oriented by it, and a second labelling guided by them.
         let bare = PointCloud::new(dense.points().to_vec(), None).expect("a cloud");
-        group.bench_function(format!("analyze {id}, 10000 points without normals"), |b| {
-            b.iter(|| analyze(black_box(&bare), &AnalyzeOptions::default(), &Cancel::new()))
-        });
         // A depth sensor's noise (the dev set's recipe): smoothed, with the faces of thin walls
         // (the mug's) told apart, before a first labelling and a guided second.
         let diagonal = common::object(id)["bounding_box"]["diagonal"]
             .as_f64()
             .expect("a diagonal");
         let noisy = common::noisy_copy(&dense, diagonal, 1);
-        group.bench_function(format!("analyze {id}, 10000 noisy points"), |b| {
-            b.iter(|| {
-                analyze(
-                    black_box(&noisy),
-                    &AnalyzeOptions::default(),
-                    &Cancel::new(),
-                )
-            })
-        });
+        for (cloud, kind) in [
+            (&dense, "points"),
+            (&bare, "points without normals"),
+            (&noisy, "noisy points"),
+        ] {
+            group.bench_function(format!("analyze {id}, 10000 {kind}"), |b| {
+                b.iter(|| analyze(black_box(cloud), &AnalyzeOptions::default(), &Cancel::new()))
+            });
+        }
         let noisy = common::cloud(&format!("objects/{id}/noisy.ply"));
         group.bench_function(format!("smooth {id}, 2000 noisy points"), |b| {
             b.iter(|| smooth(black_box(&noisy), &SmoothOptions::default()))

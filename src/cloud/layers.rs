@@ -26,7 +26,7 @@
 use std::num::NonZero;
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
-use nalgebra::{Matrix3, SMatrix, SVector, SymmetricEigen};
+use nalgebra::{Matrix3, SMatrix, SVector};
 use rayon::prelude::*;
 
 use crate::geometry::{Point, Real, Vector};
@@ -92,7 +92,7 @@ pub(super) fn wall_faces(
         .into_par_iter()
         .map(|i| {
             let p = points[i];
-            let region: Vec<u32> = (tree.query(&[p.x, p.y, p.z]))
+            let mut region: Vec<u32> = (tree.query(&[p.x, p.y, p.z]))
                 .nearest_n::<SquaredEuclidean<f64>>(k)
                 .execute()
                 .iter()
@@ -118,7 +118,7 @@ pub(super) fn wall_faces(
             let fit = (neighbours.iter().position(|q| *q == p))
                 .and_then(|me| fit_two_layers(me, &neighbours))
                 .filter(|fit| fit.smaller >= options.min_layer);
-            let region = region[..options.region.min(region.len())].to_vec();
+            region.truncate(options.region);
             (region, fit)
         })
         .unzip();
@@ -275,15 +275,11 @@ fn pooled_axes(
             };
         s + d * d.transpose()
     });
-    let eigen = SymmetricEigen::new(scatter);
-    let mut order = [0, 1, 2];
-    order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
-    let axis = |i: usize| eigen.eigenvectors.column(order[i]).into_owned();
-    let normal = match axis(0).dot(&previous) < 0.0 {
-        true => -axis(0),
-        false => axis(0),
+    let [axis, t1, _] = PrincipalFrame::of_scatter(Point::origin(), scatter).axes;
+    let normal = match axis.dot(&previous) < 0.0 {
+        true => -axis,
+        false => axis,
     };
-    let t1 = axis(1);
     Some((normal, t1, normal.cross(&t1)))
 }
 

@@ -101,11 +101,16 @@ impl PrincipalFrame {
             let d = q.coords - centroid;
             c + d * d.transpose()
         });
+        Self::of_scatter(Point::from(centroid), scatter)
+    }
+
+    /// The frame of a scatter matrix about `centroid`.
+    pub(super) fn of_scatter(centroid: Point, scatter: Matrix3<Real>) -> Self {
         let eigen = SymmetricEigen::new(scatter);
         let mut order = [0, 1, 2];
         order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
         Self {
-            centroid: Point::from(centroid),
+            centroid,
             scatter: order.map(|i| eigen.eigenvalues[i]),
             axes: order.map(|i| eigen.eigenvectors.column(i).into_owned()),
         }
