@@ -108,7 +108,10 @@ mod tests {
             })
             .collect();
         let hull = CoreHull::new(&points).unwrap();
-        assert!(hull.gauge.len() % 4 != 0, "the remainder is exercised");
+        assert!(
+            !hull.gauge.len().is_multiple_of(4),
+            "the remainder is exercised"
+        );
         // Points in scattered directions, and one out along each plane's own normal (where
         // that plane is the highest, whichever of the four maxima or the remainder holds it).
         let scattered = (0..200).map(|i| {
