@@ -14,6 +14,6 @@ pub use decimate::{DecimateOptions, decimate};
 pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
 pub use interpolate::{InterpolateOptions, interpolate};
 pub use layers::WallOptions;
-pub use orient::{Faces, oriented_normals};
+pub use orient::{Faces, PointAxes, oriented_normals};
 pub use random_reduction::random_reduction;
 pub use smooth::{SmoothOptions, Smoothed, is_noisy, noise_probe, smooth};

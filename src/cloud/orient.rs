@@ -84,126 +84,171 @@ pub fn oriented_normals(
     vertex_source: &[u32],
     faces: Faces,
 ) -> Vec<Vector> {
-    let points = cloud.points();
-    let tree = kd_tree(points);
-    let k = NonZero::new(NEIGHBOURS.min(points.len())).unwrap_or(NonZero::<usize>::MIN);
-    // Each point's neighbours, nearest first (itself among them): all of them give its axis,
-    // the nearest LINKS its links in the graph.
-    let nearest: Vec<Vec<u32>> = points
-        .iter()
-        .map(|p| {
-            tree.query(&[p.x, p.y, p.z])
-                .nearest_n::<SquaredEuclidean<f64>>(k)
-                .execute()
-                .iter()
-                .map(|n| n.item)
-                .collect()
-        })
-        .collect();
-    let given = |i: usize| match faces {
-        Faces::Smoothed(walls) => walls.get(i).copied().flatten(),
-        Faces::TangentPlanes => None,
-    };
-    // A face the smoothing found gives the point's axis; else its neighbours' plane does.
-    let axes: Vec<Vector> = (nearest.iter().enumerate())
-        .map(|(i, around)| {
-            given(i).unwrap_or_else(|| {
-                let neighbours: Vec<_> = around.iter().map(|&j| points[j as usize]).collect();
-                PrincipalFrame::of(&neighbours).axes[0]
+    PointAxes::new(cloud, faces).oriented(mesh, vertex_source)
+}
+
+/// What the orientation takes from the points alone, before any mesh: each point's
+/// neighbours and axis, the neighbour graph, and each point's side of a thin wall. It can be
+/// made while the first mesh is ([`oriented_normals`] in two steps).
+pub struct PointAxes<'a> {
+    points: &'a [Point],
+    faces: Faces<'a>,
+    /// Each point's neighbours, nearest first (itself among them): all of them give its
+    /// axis, the nearest [`LINKS`] its links in the graph.
+    nearest: Vec<Vec<u32>>,
+    axes: Vec<Vector>,
+    /// The symmetric neighbour graph.
+    links: Vec<Vec<u32>>,
+    /// +1 or -1 where the point is on one face of a thin wall and its axis points away from
+    /// the other face or toward it.
+    wall: Vec<Option<Real>>,
+}
+
+impl<'a> PointAxes<'a> {
+    pub fn new(cloud: &'a PointCloud, faces: Faces<'a>) -> Self {
+        let points = cloud.points();
+        let tree = kd_tree(points);
+        let k = NonZero::new(NEIGHBOURS.min(points.len())).unwrap_or(NonZero::<usize>::MIN);
+        let nearest: Vec<Vec<u32>> = points
+            .iter()
+            .map(|p| {
+                tree.query(&[p.x, p.y, p.z])
+                    .nearest_n::<SquaredEuclidean<f64>>(k)
+                    .execute()
+                    .iter()
+                    .map(|n| n.item)
+                    .collect()
             })
-        })
-        .collect();
-    // The symmetric neighbour graph.
-    let mut links: Vec<Vec<u32>> = nearest
-        .iter()
-        .enumerate()
-        .map(|(i, around)| {
-            let others = around.iter().filter(|&&j| j as usize != i);
-            others.take(LINKS).copied().collect()
-        })
-        .collect();
-    for i in 0..links.len() {
-        for k in 0..links[i].len() {
-            let j = links[i][k] as usize;
-            if !links[j].contains(&(i as u32)) {
-                links[j].push(i as u32);
-            }
-        }
-    }
-
-    let vertex_normals = mesh.vertex_normals();
-    let mut vote = vec![0.0; points.len()];
-    for (v, &i) in vertex_source.iter().enumerate() {
-        if let Some(slot) = vote.get_mut(i as usize) {
-            *slot = axes[i as usize].dot(&vertex_normals[v]).signum();
-        }
-    }
-
-    let wall: Vec<Option<Real>> = (0..points.len())
-        .map(|i| match faces {
-            Faces::TangentPlanes => wall_side(i, &nearest[i], points, &axes),
-            Faces::Smoothed(_) => given(i).map(|outward| outward.dot(&axes[i]).signum()),
-        })
-        .collect();
-    // Each point's evidence for its axis pointing outward: the first mesh's vote and,
-    // weighted, its side of a thin wall.
-    let evidence: Vec<Real> = (0..points.len())
-        .map(|i| vote[i] + WALL_WEIGHT * wall[i].unwrap_or(0.0))
-        .collect();
-    let mut normals = axes.clone();
-    let mut patch_of = vec![usize::MAX; points.len()];
-    let mut ballots: Vec<(Real, Real)> = Vec::new(); // (net, cast)
-    let mut heap = BinaryHeap::new();
-    for seed in 0..points.len() {
-        if patch_of[seed] != usize::MAX {
-            continue;
-        }
-        let patch = ballots.len();
-        ballots.push((0.0, 0.0));
-        heap.push(Link::new(seed, seed, 1.0));
-        while let Some(Link { from, to, .. }) = heap.pop() {
-            if patch_of[to as usize] != usize::MAX {
-                continue;
-            }
-            let (from, to) = (from as usize, to as usize);
-            patch_of[to] = patch;
-            if normals[to].dot(&normals[from]) < 0.0 {
-                normals[to] = -normals[to];
-            }
-            ballots[patch].0 += evidence[to] * normals[to].dot(&axes[to]);
-            ballots[patch].1 += evidence[to].abs();
-            for &j in &links[to] {
-                let j = j as usize;
-                let parallel = axes[to].dot(&axes[j]).abs();
-                let to_other_face = match faces {
-                    Faces::TangentPlanes => across(points, &axes, to, j),
-                    Faces::Smoothed(_) => given(to)
-                        .zip(given(j))
-                        .is_some_and(|(a, b)| a.dot(&b) < 0.0),
-                };
-                let followed = parallel >= MIN_PARALLEL && !to_other_face;
-                if patch_of[j] == usize::MAX && followed {
-                    heap.push(Link::new(to, j, parallel));
+            .collect();
+        let given = |i: usize| given(faces, i);
+        // A face the smoothing found gives the point's axis; else its neighbours' plane does.
+        let axes: Vec<Vector> = (nearest.iter().enumerate())
+            .map(|(i, around)| {
+                given(i).unwrap_or_else(|| {
+                    let neighbours: Vec<_> = around.iter().map(|&j| points[j as usize]).collect();
+                    PrincipalFrame::of(&neighbours).axes[0]
+                })
+            })
+            .collect();
+        let mut links: Vec<Vec<u32>> = nearest
+            .iter()
+            .enumerate()
+            .map(|(i, around)| {
+                let others = around.iter().filter(|&&j| j as usize != i);
+                others.take(LINKS).copied().collect()
+            })
+            .collect();
+        for i in 0..links.len() {
+            for k in 0..links[i].len() {
+                let j = links[i][k] as usize;
+                if !links[j].contains(&(i as u32)) {
+                    links[j].push(i as u32);
                 }
             }
         }
+        let wall: Vec<Option<Real>> = (0..points.len())
+            .map(|i| match faces {
+                Faces::TangentPlanes => wall_side(i, &nearest[i], points, &axes),
+                Faces::Smoothed(_) => given(i).map(|outward| outward.dot(&axes[i]).signum()),
+            })
+            .collect();
+        Self {
+            points,
+            faces,
+            nearest,
+            axes,
+            links,
+            wall,
+        }
     }
-    for (i, n) in normals.iter_mut().enumerate() {
-        let (net, cast) = ballots[patch_of[i]];
-        *n = match net.abs() > 0.0 && net.abs() >= MIN_MAJORITY * cast {
-            true => *n * net.signum(),
-            // A point of an undecided patch on one side of a thin wall faces away from the
-            // other side, where the first mesh agrees.
-            false => match wall[i] {
-                Some(side) if side * vote[i] > 0.0 => axes[i] * side,
-                _ => Vector::zeros(),
-            },
-        };
+
+    /// The normals oriented outward by `mesh` (see [`oriented_normals`]).
+    pub fn oriented(&self, mesh: &TriMesh, vertex_source: &[u32]) -> Vec<Vector> {
+        let Self {
+            points,
+            faces,
+            nearest,
+            axes,
+            links,
+            wall,
+        } = self;
+        let (points, faces) = (*points, *faces);
+        let given = |i: usize| given(faces, i);
+        let vertex_normals = mesh.vertex_normals();
+        let mut vote = vec![0.0; points.len()];
+        for (v, &i) in vertex_source.iter().enumerate() {
+            if let Some(slot) = vote.get_mut(i as usize) {
+                *slot = axes[i as usize].dot(&vertex_normals[v]).signum();
+            }
+        }
+        // Each point's evidence for its axis pointing outward: the first mesh's vote and,
+        // weighted, its side of a thin wall.
+        let evidence: Vec<Real> = (0..points.len())
+            .map(|i| vote[i] + WALL_WEIGHT * wall[i].unwrap_or(0.0))
+            .collect();
+        let mut normals = axes.clone();
+        let mut patch_of = vec![usize::MAX; points.len()];
+        let mut ballots: Vec<(Real, Real)> = Vec::new(); // (net, cast)
+        let mut heap = BinaryHeap::new();
+        for seed in 0..points.len() {
+            if patch_of[seed] != usize::MAX {
+                continue;
+            }
+            let patch = ballots.len();
+            ballots.push((0.0, 0.0));
+            heap.push(Link::new(seed, seed, 1.0));
+            while let Some(Link { from, to, .. }) = heap.pop() {
+                if patch_of[to as usize] != usize::MAX {
+                    continue;
+                }
+                let (from, to) = (from as usize, to as usize);
+                patch_of[to] = patch;
+                if normals[to].dot(&normals[from]) < 0.0 {
+                    normals[to] = -normals[to];
+                }
+                ballots[patch].0 += evidence[to] * normals[to].dot(&axes[to]);
+                ballots[patch].1 += evidence[to].abs();
+                for &j in &links[to] {
+                    let j = j as usize;
+                    let parallel = axes[to].dot(&axes[j]).abs();
+                    let to_other_face = match faces {
+                        Faces::TangentPlanes => across(points, axes, to, j),
+                        Faces::Smoothed(_) => given(to)
+                            .zip(given(j))
+                            .is_some_and(|(a, b)| a.dot(&b) < 0.0),
+                    };
+                    let followed = parallel >= MIN_PARALLEL && !to_other_face;
+                    if patch_of[j] == usize::MAX && followed {
+                        heap.push(Link::new(to, j, parallel));
+                    }
+                }
+            }
+        }
+        for (i, n) in normals.iter_mut().enumerate() {
+            let (net, cast) = ballots[patch_of[i]];
+            *n = match net.abs() > 0.0 && net.abs() >= MIN_MAJORITY * cast {
+                true => *n * net.signum(),
+                // A point of an undecided patch on one side of a thin wall faces away from the
+                // other side, where the first mesh agrees.
+                false => match wall[i] {
+                    Some(side) if side * vote[i] > 0.0 => axes[i] * side,
+                    _ => Vector::zeros(),
+                },
+            };
+        }
+        if let Faces::TangentPlanes = faces {
+            turn_by_neighbours(&mut normals, nearest, points, axes, &evidence);
+        }
+        normals
     }
-    if let Faces::TangentPlanes = faces {
-        turn_by_neighbours(&mut normals, &nearest, points, &axes, &evidence);
+}
+
+/// The outward normal of the face that the smoothing put point `i` on, if any.
+fn given(faces: Faces, i: usize) -> Option<Vector> {
+    match faces {
+        Faces::Smoothed(walls) => walls.get(i).copied().flatten(),
+        Faces::TangentPlanes => None,
     }
-    normals
 }
 
 /// Turns each point whose neighbours' evidence (on its own face) clearly contradicts the

@@ -4,8 +4,8 @@ use serde::Serialize;
 
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
-    DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, SmoothOptions, Smoothed, decimate,
-    denoise, interpolate, is_noisy, long_face_vertices, oriented_normals, random_reduction, smooth,
+    DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, PointAxes, SmoothOptions, Smoothed,
+    decimate, denoise, interpolate, is_noisy, long_face_vertices, random_reduction, smooth,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
@@ -370,8 +370,9 @@ fn faces(smoothed: &Smoothed, noisy: bool) -> Faces<'_> {
 
 /// `cloud`'s mesh and its guide: the mesh guided by the cloud's normals when it has them;
 /// else a first mesh, normals estimated and oriented by it (zero where they could not be, see
-/// [`oriented_normals`]), and the same tetrahedra labelled again, guided by them, unless
-/// every normal was oriented and agrees with the first mesh, which is then kept.
+/// [`oriented_normals`](crate::cloud::oriented_normals)), and the same tetrahedra labelled
+/// again, guided by them, unless every normal was oriented and agrees with the first mesh,
+/// which is then kept.
 fn guided_mesh(
     cloud: &PointCloud,
     faces: Faces,
@@ -387,10 +388,15 @@ fn guided_mesh(
         min_confidence: 0.0,
         ..options.clone()
     };
-    let first = timings.time("mesh", || tetrahedra.surface(None, &first_options))?;
-    let normals = timings.time("mesh", || {
-        oriented_normals(cloud, &first.mesh, &first.vertex_source, faces)
+    // The points' axes need no mesh: they are found while the first mesh is made.
+    let (first, axes) = timings.time("mesh", || {
+        rayon::join(
+            || tetrahedra.surface(None, &first_options),
+            || PointAxes::new(cloud, faces),
+        )
     });
+    let first = first?;
+    let normals = timings.time("mesh", || axes.oriented(&first.mesh, &first.vertex_source));
     let vertex_normals = first.mesh.vertex_normals();
     let confirmed = normals.iter().all(|n| *n != Vector::zeros())
         && (first.vertex_source.iter().zip(&vertex_normals))
