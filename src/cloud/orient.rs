@@ -120,7 +120,7 @@ impl<'a> PointAxes<'a> {
                     .collect()
             })
             .collect();
-        let given = |i: usize| given(faces, i);
+        let given = |i: usize| smoothed_face(faces, i);
         // A face the smoothing found gives the point's axis; else its neighbours' plane does.
         let axes: Vec<Vector> = (nearest.iter().enumerate())
             .map(|(i, around)| {
@@ -173,7 +173,7 @@ impl<'a> PointAxes<'a> {
             wall,
         } = self;
         let (points, faces) = (*points, *faces);
-        let given = |i: usize| given(faces, i);
+        let given = |i: usize| smoothed_face(faces, i);
         let vertex_normals = mesh.vertex_normals();
         let mut vote = vec![0.0; points.len()];
         for (v, &i) in vertex_source.iter().enumerate() {
@@ -244,7 +244,7 @@ impl<'a> PointAxes<'a> {
 }
 
 /// The outward normal of the face that the smoothing put point `i` on, if any.
-fn given(faces: Faces, i: usize) -> Option<Vector> {
+fn smoothed_face(faces: Faces, i: usize) -> Option<Vector> {
     match faces {
         Faces::Smoothed(walls) => walls.get(i).copied().flatten(),
         Faces::TangentPlanes => None,
