@@ -28,12 +28,13 @@
 //! other face, and is not linked to a point on the other face.
 //!
 //! On the rim of a wall thinner than the sampling, a point's neighbours lie on both faces, and
-//! their plane gives it the wall's normal, where its own points along the wall, away from it:
-//! guided by the wall's normal there, the labelling filled the servo horn's holes (+7 % on the
-//! dev cloud without normals) and a frame's (a 1 × 1 plate 0.02 thick with a 0.4 × 0.4 hole,
-//! 2,000 points: up to +11 %). Such a point lies between the two faces, which its neighbours' heights
-//! over their plane show, and to one side of its neighbours along the plane: it takes the
-//! direction from their centroid to it, along the plane, for its normal (see [`rim_normal`]).
+//! their plane gives it the wall's normal, where its own normal points along the wall, away
+//! from it. Guided by the wall's normal there, the labelling swelled the servo horn (+7 % on
+//! the dev cloud without normals) and a frame (a 1 × 1 plate 0.02 thick around a 0.4 × 0.4
+//! hole, 2,000 points: up to +11 %). Such a point lies between the two faces, which its
+//! neighbours' heights over their plane show, and to one side of its neighbours along the
+//! plane: it takes the direction from their centroid to it, along the plane, for its normal
+//! (see [`rim_normal`]).
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
