@@ -17,6 +17,8 @@ use robust::{Coord3D, insphere, orient3d};
 
 use super::{Point, Real};
 
+mod removal;
+
 /// Marks a missing neighbour (a face of the enclosing tetrahedron).
 pub const NO_TET: u32 = u32::MAX;
 
@@ -187,6 +189,30 @@ fn canonical(tet: Tet, ranks: &[u32]) -> Tet {
         vertices: local.map(|i| tet.vertices[i]),
         neighbors: local.map(|i| tet.neighbors[i]),
     }
+}
+
+/// The `live` tetrahedra, each with its slot among `slots` (their neighbours given by slot),
+/// numbered in the order of their vertices' `ranks`, each with its vertices in that order (see
+/// [`canonical`]), their neighbours renumbered.
+fn numbered(live: impl Iterator<Item = (Tet, u32)>, slots: usize, ranks: &[u32]) -> Vec<Tet> {
+    let mut live: Vec<(Tet, u32)> = live.map(|(tet, t)| (canonical(tet, ranks), t)).collect();
+    live.sort_unstable_by_key(|(tet, _)| {
+        let [a, b, c, d] = tet.vertices.map(|v| u128::from(ranks[v as usize]));
+        a << 96 | b << 64 | c << 32 | d
+    });
+    let mut index = vec![NO_TET; slots];
+    for (new, &(_, old)) in live.iter().enumerate() {
+        index[old as usize] = new as u32;
+    }
+    let mut tets: Vec<Tet> = live.into_iter().map(|(tet, _)| tet).collect();
+    for tet in &mut tets {
+        for n in &mut tet.neighbors {
+            if *n != NO_TET {
+                *n = index[*n as usize];
+            }
+        }
+    }
+    tets
 }
 
 /// `OTHER_TWO[i][j]`: the two local vertex indices of a tetrahedron other than `i` and `j`.
@@ -475,28 +501,10 @@ impl Builder {
     /// that would turn it inside out): the result then depends on the points alone, not on the
     /// order of insertion.
     fn finish(self, ranks: &[u32]) -> Result<Delaunay3, DelaunayError> {
-        let mut live: Vec<(Tet, u32)> = Vec::with_capacity(self.tets.len());
-        for (t, tet) in self.tets.iter().enumerate() {
-            if self.alive[t] {
-                live.push((canonical(*tet, ranks), t as u32));
-            }
-        }
-        live.sort_unstable_by_key(|(tet, _)| {
-            let [a, b, c, d] = tet.vertices.map(|v| u128::from(ranks[v as usize]));
-            a << 96 | b << 64 | c << 32 | d
-        });
-        let mut index = vec![NO_TET; self.tets.len()];
-        for (new, &(_, old)) in live.iter().enumerate() {
-            index[old as usize] = new as u32;
-        }
-        let mut tets: Vec<Tet> = live.into_iter().map(|(tet, _)| tet).collect();
-        for tet in &mut tets {
-            for n in &mut tet.neighbors {
-                if *n != NO_TET {
-                    *n = index[*n as usize];
-                }
-            }
-        }
+        let live = (self.tets.iter().enumerate())
+            .filter(|&(t, _)| self.alive[t])
+            .map(|(t, tet)| (*tet, t as u32));
+        let tets = numbered(live, self.tets.len(), ranks);
         let input_len = self.input_len;
         let distinct = input_len - self.duplicates.len();
         if distinct < 4 {

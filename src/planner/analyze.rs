@@ -278,7 +278,9 @@ fn build_mesh(
             ..mesh_options.clone()
         };
         let faces = faces(&measured, noisy);
-        let (rough, guide) = guided_mesh(&measured.cloud, faces, &rough_options, timings)?;
+        let Guided {
+            mesh: rough, guide, ..
+        } = guided_mesh(&measured.cloud, faces, &rough_options, timings)?;
         cancel.check()?;
         let dense = timings.time("interpolate", || {
             // The rough mesh's vertices are measured points: their own normals (measured or
@@ -310,7 +312,11 @@ fn build_mesh(
     };
     cancel.check()?;
 
-    let (mut built, mut guide) = guided_mesh(
+    let Guided {
+        mesh: mut built,
+        mut guide,
+        tetrahedra,
+    } = guided_mesh(
         &samples.cloud,
         faces(&samples, noisy),
         &mesh_options,
@@ -327,10 +333,14 @@ fn build_mesh(
             drop[built.vertex_source[v as usize] as usize] = true;
         }
         let keep: Vec<usize> = (0..samples.len()).filter(|&i| !drop[i]).collect();
+        let dropped: Vec<u32> = (0..samples.len() as u32)
+            .filter(|&i| drop[i as usize])
+            .collect();
         let kept = samples.select(&keep);
         guide = guide.map(|g| keep.iter().map(|&i| g[i]).collect());
+        // The same tetrahedra without the dropped points, within the same shield.
         built = timings.time("mesh", || {
-            let tetrahedra = Tetrahedralization::new(kept.points(), &mesh_options)?;
+            let tetrahedra = tetrahedra.without(&dropped)?;
             tetrahedra.surface(guide.as_deref(), &mesh_options)
         })?;
         kept
@@ -368,21 +378,32 @@ fn faces(smoothed: &Smoothed, noisy: bool) -> Faces<'_> {
     }
 }
 
+/// What [`guided_mesh`] made: the mesh, its guide, and the tetrahedra it labelled.
+struct Guided {
+    mesh: Reconstruction,
+    guide: Option<Vec<Vector>>,
+    tetrahedra: Tetrahedralization,
+}
+
 /// `cloud`'s mesh and its guide: the mesh guided by the cloud's normals when it has them;
 /// else a first mesh, normals estimated and oriented by it (zero where they could not be, see
 /// [`oriented_normals`](crate::cloud::oriented_normals)), and the same tetrahedra labelled
 /// again, guided by them, unless every normal was oriented and agrees with the first mesh,
-/// which is then kept.
+/// which is then kept; with the tetrahedra, for a re-closing.
 fn guided_mesh(
     cloud: &PointCloud,
     faces: Faces,
     options: &ReconstructOptions,
     timings: &mut Timings,
-) -> Result<(Reconstruction, Option<Vec<Vector>>), PlanError> {
+) -> Result<Guided, PlanError> {
     let tetrahedra = timings.time("mesh", || Tetrahedralization::new(cloud.points(), options))?;
     if let Some(normals) = cloud.normals() {
         let mesh = timings.time("mesh", || tetrahedra.surface(Some(normals), options))?;
-        return Ok((mesh, Some(normals.to_vec())));
+        return Ok(Guided {
+            mesh,
+            guide: Some(normals.to_vec()),
+            tetrahedra,
+        });
     }
     let first_options = ReconstructOptions {
         min_confidence: 0.0,
@@ -405,5 +426,9 @@ fn guided_mesh(
         true => first,
         false => timings.time("mesh", || tetrahedra.surface(Some(&normals), options))?,
     };
-    Ok((mesh, Some(normals)))
+    Ok(Guided {
+        mesh,
+        guide: Some(normals),
+        tetrahedra,
+    })
 }

@@ -127,15 +127,52 @@ impl Tetrahedralization {
             DelaunayError::TooFewPoints => ReconstructError::TooFewPoints(samples.len()),
             DelaunayError::Coplanar => ReconstructError::Coplanar,
         })?;
+        Ok(Self::of(delaunay, samples.len(), started))
+    }
+
+    /// The tetrahedralization of the samples but `removed` (indices among them; the others
+    /// keep their order) within the same shield: the cavity the removed samples leave is
+    /// filled in place ([`Delaunay3::without`]), or, where it cannot be, all is rebuilt.
+    pub fn without(&self, removed: &[u32]) -> Result<Self, ReconstructError> {
+        let started = Instant::now();
+        let mut is_removed = vec![false; self.n_samples];
+        for &i in removed {
+            if let Some(r) = is_removed.get_mut(i as usize) {
+                *r = true;
+            }
+        }
+        let removed: Vec<u32> = (0..self.n_samples as u32)
+            .filter(|&i| is_removed[i as usize])
+            .collect();
+        let n_samples = self.n_samples - removed.len();
+        let delaunay = match self.delaunay.without(&removed) {
+            Some(delaunay) => delaunay,
+            None => {
+                let input = &self.delaunay.points[..self.delaunay.input_len()];
+                let kept: Vec<Point> = (input.iter().enumerate())
+                    .filter(|&(i, _)| !is_removed.get(i).is_some_and(|&r| r))
+                    .map(|(_, p)| *p)
+                    .collect();
+                Delaunay3::new(&kept).map_err(|e| match e {
+                    DelaunayError::TooFewPoints => ReconstructError::TooFewPoints(n_samples),
+                    DelaunayError::Coplanar => ReconstructError::Coplanar,
+                })?
+            }
+        };
+        Ok(Self::of(delaunay, n_samples, started))
+    }
+
+    /// The balls and poles of `delaunay`, whose first `n_samples` points are the samples.
+    fn of(delaunay: Delaunay3, n_samples: usize, started: Instant) -> Self {
         let spheres = circumspheres::circumspheres(&delaunay);
-        let poles = poles::poles(&delaunay, &spheres, samples.len());
-        Ok(Self {
+        let poles = poles::poles(&delaunay, &spheres, n_samples);
+        Self {
             delaunay,
             spheres,
             poles,
-            n_samples: samples.len(),
+            n_samples,
             delaunay_ms: started.elapsed().as_secs_f64() * 1e3,
-        })
+        }
     }
 
     /// Steps 4–7: the mesh, guided by `guide`, outward directions one per sample (the cloud's
@@ -208,6 +245,38 @@ mod tests {
         let zeros = vec![Vector::zeros(); points.len()];
         let zero_guide = tetrahedra.surface(Some(&zeros), &options).unwrap();
         assert_eq!(unguided.mesh.faces, zero_guide.mesh.faces);
+    }
+
+    #[test]
+    fn samples_removed_in_place_mesh_as_if_never_there() {
+        // Points removed from within the samples' bounding box leave the shield as it was, so
+        // a tetrahedralization built anew from the others is the oracle. A rough sphere.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let points: Vec<Point> = (0..1500)
+            .map(|i| {
+                let [x, y, z]: [f64; 3] = UnitSphere.sample(&mut rng);
+                Point::new(x, y, z) * (1.0 + 0.02 * ((i * 37 % 11) as f64 / 10.0 - 0.5))
+            })
+            .collect();
+        let options = ReconstructOptions::default();
+        let tetrahedra = Tetrahedralization::new(&points, &options).unwrap();
+        let removed = [3, 4, 500, 501, 1499];
+        let kept: Vec<Point> = (points.iter().enumerate())
+            .filter(|(i, _)| !removed.contains(&(*i as u32)))
+            .map(|(_, p)| *p)
+            .collect();
+        let oracle = Tetrahedralization::new(&kept, &options).unwrap();
+        assert!(tetrahedra.delaunay.without(&removed).is_some(), "in place");
+        let in_place = tetrahedra.without(&removed).unwrap();
+        assert_eq!(in_place.delaunay.tets, oracle.delaunay.tets);
+        let (a, b) = (
+            in_place.surface(None, &options).unwrap(),
+            oracle.surface(None, &options).unwrap(),
+        );
+        assert_eq!(
+            (a.mesh.faces, a.vertex_source),
+            (b.mesh.faces, b.vertex_source)
+        );
     }
 
     #[test]
