@@ -669,3 +669,22 @@ fn a_cloud_from_a_mesh_without_faces_is_not_a_mesh() {
     ));
     let _: TriMesh = common::true_mesh("prim_box");
 }
+
+#[test]
+fn a_pcl_cloud_with_a_few_nan_normals_keeps_the_others() {
+    // PCL's normal estimation leaves NaN at a point with too few neighbours.
+    let mut text = String::from(
+        "VERSION 0.7\nFIELDS x y z normal_x normal_y normal_z\nSIZE 4 4 4 4 4 4\nTYPE F F F F F F\n\
+         COUNT 1 1 1 1 1 1\nWIDTH 12\nHEIGHT 1\nPOINTS 12\nDATA ascii\n",
+    );
+    for i in 0..12 {
+        match i {
+            5 => text.push_str("5 0 0 nan nan nan\n"),
+            _ => text.push_str(&format!("{i} 0 0 0 0 1\n")),
+        }
+    }
+    let cloud = read_cloud(text.as_bytes(), CloudFormat::Pcd).unwrap();
+    assert_eq!((cloud.len(), cloud.dropped_non_finite()), (11, 1));
+    assert!(cloud.points().iter().all(|p| p.x != 5.0));
+    assert_eq!(cloud.normals().unwrap()[5], Vector::new(0.0, 0.0, 1.0));
+}

@@ -13,6 +13,10 @@ pub enum CloudError {
     NormalCountMismatch { points: usize, normals: usize },
 }
 
+/// The largest fraction of a cloud's finite points whose unusable normals drop them rather than
+/// all the normals (see [`PointCloud::new`]).
+pub const MAX_UNUSABLE_NORMALS: Real = 0.1;
+
 /// A cloud of finite points in metres, in the sensor's (or world) frame.
 ///
 /// Built once at the edge by [`PointCloud::new`]; inner stages can rely on every coordinate
@@ -31,8 +35,11 @@ impl PointCloud {
     ///
     /// Points with a non-finite coordinate are dropped and counted (organised clouds from
     /// depth cameras mark missing returns with NaN). A normal that is non-finite or of zero
-    /// length invalidates the normals of the whole cloud: they are then discarded, as a
-    /// partial set of normals is of no use to later stages.
+    /// length marks a point its estimator could not fit (PCL's normal estimation gives NaN
+    /// where a point has too few neighbours): while such points are at most
+    /// [`MAX_UNUSABLE_NORMALS`] of the finite ones they are dropped too, and counted with
+    /// them, and the others keep their normals; beyond that the normals are discarded and
+    /// every finite point kept, as a partial set of normals is of no use to later stages.
     pub fn new(
         raw_points: Vec<Point>,
         raw_normals: Option<Vec<Vector>>,
@@ -46,23 +53,32 @@ impl PointCloud {
             });
         }
         let finite = |p: &Point| p.iter().all(|c| c.is_finite());
+        let unit = |n: &Vector| {
+            let length = n.norm();
+            (length.is_finite() && length > 1e-12).then(|| n / length)
+        };
         let raw_len = raw_points.len();
-        // One pass: keep the finite points and, while every normal is usable, their normals.
-        let mut points = Vec::with_capacity(raw_points.len());
-        let mut normals = raw_normals.as_ref().map(|n| Vec::with_capacity(n.len()));
+        let finite_len = raw_points.iter().filter(|p| finite(p)).count();
+        let raw_normals = raw_normals.filter(|normals| {
+            let unusable = (raw_points.iter().zip(normals))
+                .filter(|(p, n)| finite(p) && unit(n).is_none())
+                .count();
+            unusable as Real <= MAX_UNUSABLE_NORMALS * finite_len as Real
+        });
+        let mut points = Vec::with_capacity(finite_len);
+        let mut normals = raw_normals.as_ref().map(|_| Vec::with_capacity(finite_len));
         for (i, p) in raw_points.into_iter().enumerate() {
             if !finite(&p) {
                 continue;
             }
-            points.push(p);
-            if let (Some(kept), Some(raw)) = (normals.as_mut(), raw_normals.as_ref()) {
-                let n = raw[i];
-                let len = n.norm();
-                if len.is_finite() && len > 1e-12 {
-                    kept.push(n / len);
-                } else {
-                    normals = None;
+            match (normals.as_mut(), raw_normals.as_ref()) {
+                (Some(kept), Some(raw)) => {
+                    if let Some(n) = unit(&raw[i]) {
+                        points.push(p);
+                        kept.push(n);
+                    }
                 }
+                _ => points.push(p),
             }
         }
         let dropped_non_finite = raw_len - points.len();
@@ -98,7 +114,8 @@ impl PointCloud {
         self.points.is_empty()
     }
 
-    /// How many input points were dropped for a non-finite coordinate.
+    /// How many input points were dropped for a non-finite coordinate (or, in a cloud with
+    /// normals, an unusable normal).
     pub fn dropped_non_finite(&self) -> usize {
         self.dropped_non_finite
     }
@@ -161,6 +178,23 @@ mod tests {
             PointCloud::new(raw, None),
             Err(CloudError::Empty { dropped: 3 })
         );
+    }
+
+    #[test]
+    fn a_few_unusable_normals_drop_their_points_and_many_drop_the_normals() {
+        let points: Vec<Point> = (0..20).map(|i| Point::new(i as Real, 0.0, 0.0)).collect();
+        let up = Vector::new(0.0, 0.0, 1.0);
+        let mut normals = vec![up; 20];
+        normals[3] = Vector::new(Real::NAN, Real::NAN, Real::NAN);
+        normals[7] = Vector::zeros();
+        let few = PointCloud::new(points.clone(), Some(normals.clone())).unwrap();
+        assert_eq!((few.len(), few.dropped_non_finite()), (18, 2));
+        assert_eq!(few.normals().unwrap(), &[up; 18][..]);
+        assert!(!few.points().contains(&points[3]) && !few.points().contains(&points[7]));
+        normals[11] = Vector::zeros();
+        let many = PointCloud::new(points, Some(normals)).unwrap();
+        assert_eq!((many.len(), many.dropped_non_finite()), (20, 0));
+        assert!(many.normals().is_none());
     }
 
     #[test]
