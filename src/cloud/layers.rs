@@ -231,7 +231,7 @@ fn fit_two_layers(me: usize, neighbours: &[Point]) -> Option<TwoLayers> {
 
 /// Which of `heights` fall in the upper of their two clusters (the split of the sorted
 /// values with the least sum of squares about the two means).
-fn two_means(heights: &[Real]) -> Vec<bool> {
+pub(super) fn two_means(heights: &[Real]) -> Vec<bool> {
     let mut sorted = heights.to_vec();
     sorted.sort_by(Real::total_cmp);
     let n = sorted.len();

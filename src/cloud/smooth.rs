@@ -6,7 +6,9 @@
 //! into a layer as thick as a fraction of their spacing, and the crust then finds no surface
 //! in it. The layer's thickness relative to the spacing tells noise from clean sampling: on a
 //! clean surface the neighbours of a point are nearly coplanar (except at edges), in a noisy
-//! one they are not.
+//! one they are not. Without normals, a wall thinner than the sampling puts its other face
+//! among a point's neighbours too, but as a second sheet, which noise does not make: there the
+//! point's own sheet is measured (see [`noise_probe`]).
 
 use std::num::NonZero;
 
@@ -16,7 +18,7 @@ use rayon::prelude::*;
 
 use crate::geometry::{Point, PointCloud, Real, Vector, kd_tree};
 
-use super::layers::{WallOptions, wall_faces};
+use super::layers::{WallOptions, two_means, wall_faces};
 
 /// Parameters of the smoothing.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,9 +29,10 @@ pub struct SmoothOptions {
     /// The cloud is noisy when the median over points of (thickness / spread) of their
     /// neighbourhoods, √(λ₀/λ₁) of the local covariance, exceeds this (default 0.2: samples of
     /// the dev meshes with normals stay at or below 0.04 at 2,000 points and 0.08 at 800;
-    /// without normals a thin wall's far side counts, up to 0.10 at 2,000 and 0.23 at 800 (the
-    /// shape sorter's walls); a noise of 0.5 % of the object's size gives 0.23–0.29 at 2,000
-    /// points and 0.27 or more at 10,000).
+    /// without normals, measured on the points' own sheets, at or below 0.05 at 2,000 and 0.15
+    /// at 800 (the servo horn; on both sheets of thin walls, up to 0.23, the shape sorter's); a
+    /// noise of 0.5 % of the object's size gives 0.22–0.29 at 2,000 points and 0.27 or more at
+    /// 10,000).
     pub noise_threshold: Real,
     /// Neighbours of the quadric each point of a noisy cloud is projected on (default 16: on
     /// noisy copies of the dev clouds, 12 leaves more noise and 20 reaches across more thin
@@ -173,14 +176,28 @@ fn project_on_quadric(p: &Point, neighbours: &[Point]) -> Point {
 }
 
 /// The median thickness over spread of the points' smallest neighbourhoods
-/// ([`SmoothOptions::probe_neighbours`]); `None` for fewer than four points.
+/// ([`SmoothOptions::probe_neighbours`]); `None` for fewer than four points. In a cloud
+/// without normals, where a point's wider neighbourhood ([`SmoothOptions::fit_neighbours`])
+/// lies on two sheets, the smallest neighbourhood is taken on the point's own sheet when that
+/// is flatter (see [`own_sheet`]).
 pub fn noise_probe(cloud: &PointCloud, options: &SmoothOptions) -> Option<Real> {
+    let tree = kd_tree(cloud.points());
+    probe_median(cloud, &tree, options, cloud.normals().is_none())
+}
+
+/// The median of [`noise_probe`] (`cloud` indexed by `tree`), the points' own sheets looked
+/// for or not.
+fn probe_median(
+    cloud: &PointCloud,
+    tree: &ImmutableKdTree<f64, 3>,
+    options: &SmoothOptions,
+    sheets: bool,
+) -> Option<Real> {
     let probe = NonZero::new(options.probe_neighbours.min(cloud.len()))?;
     if cloud.len() < 4 {
         return None;
     }
     let points = cloud.points();
-    let tree = kd_tree(points);
     // The median is estimated on every k-th point, at most PROBE_POINTS of them (its
     // standard error on 2,000 points is far below the margin around the threshold), with the
     // neighbourhoods taken in the whole cloud.
@@ -188,15 +205,85 @@ pub fn noise_probe(cloud: &PointCloud, options: &SmoothOptions) -> Option<Real> 
     let probed: Vec<usize> = (0..points.len()).step_by(stride).collect();
     let mut ratios: Vec<Real> = probed
         .par_iter()
-        .map(|&i| PrincipalFrame::of(&neighbourhood(cloud, i, &tree, probe)).flatness())
+        .map(|&i| {
+            let flatness = PrincipalFrame::of(&neighbourhood(cloud, i, tree, probe)).flatness();
+            let own = sheets
+                .then(|| own_sheet(points, i, tree, probe, options.fit_neighbours))
+                .flatten();
+            own.map_or(flatness, |own| own.flatness().min(flatness))
+        })
         .collect();
     let middle = ratios.len() / 2;
     Some(*ratios.select_nth_unstable_by(middle, Real::total_cmp).1)
 }
 
+/// A split of heights is two sheets when the sum of squares about the two means is at most
+/// this fraction of the sum about the one (a Gaussian layer of noise splits at 0.36; two clean
+/// sheets at about 0)...
+const SHEETS_MAX_WITHIN: Real = 0.1;
+/// ... and each sheet holds at least this many points.
+const SHEET_MIN_POINTS: usize = 3;
+
+/// The principal frame of the `probe` nearest of point `i`'s own sheet, when its `around`
+/// nearest neighbours' heights over their plane split into two sheets; `None` when they do
+/// not. (On the dev objects without normals, the shape sorter's 800 samples probed 0.227 and
+/// the servo horn's 0.202, over the threshold, and 0.106 and 0.146 by their own sheets; their
+/// noisy clouds, and a noisy copy of 10,000 points of every dev object, probe within 0.001 of
+/// the same either way.)
+fn own_sheet(
+    points: &[Point],
+    i: usize,
+    tree: &ImmutableKdTree<f64, 3>,
+    probe: NonZero<usize>,
+    around: usize,
+) -> Option<PrincipalFrame> {
+    let p = points[i];
+    let k = NonZero::new(around.min(points.len()))?;
+    let near: Vec<Point> = (tree.query(&[p.x, p.y, p.z]))
+        .nearest_n::<SquaredEuclidean<f64>>(k)
+        .execute()
+        .iter()
+        .map(|n| points[n.item as usize])
+        .collect();
+    let normal = PrincipalFrame::of(&near).axes[0];
+    let heights: Vec<Real> = near.iter().map(|q| (q - p).dot(&normal)).collect();
+    let upper = two_means(&heights);
+    let squares = |sheet: Option<bool>| {
+        let chosen =
+            || (heights.iter().zip(&upper)).filter(|(_, u)| sheet.is_none_or(|s| **u == s));
+        let count = chosen().count();
+        let mean = chosen().map(|(h, _)| h).sum::<Real>() / count.max(1) as Real;
+        (
+            chosen().map(|(h, _)| (h - mean).powi(2)).sum::<Real>(),
+            count,
+        )
+    };
+    let ((total, _), (lower, below), (higher, above)) =
+        (squares(None), squares(Some(false)), squares(Some(true)));
+    let split = below.min(above) >= SHEET_MIN_POINTS && lower + higher <= SHEETS_MAX_WITHIN * total;
+    // The point itself, at height 0, is nearest its own sheet.
+    let mine = heights
+        .iter()
+        .zip(&upper)
+        .find(|(h, _)| **h == 0.0)
+        .map(|(_, u)| *u)?;
+    let own: Vec<Point> = (near.iter().zip(&upper))
+        .filter(|(_, u)| **u == mine)
+        .map(|(q, _)| *q)
+        .take(probe.get())
+        .collect();
+    (split && own.len() >= SHEET_MIN_POINTS).then(|| PrincipalFrame::of(&own))
+}
+
 /// Whether the cloud is noisy: its [`noise_probe`] above [`SmoothOptions::noise_threshold`].
+/// The own sheets only lower a point's value, so they are looked for only when the plain
+/// median is above.
 pub fn is_noisy(cloud: &PointCloud, options: &SmoothOptions) -> bool {
-    noise_probe(cloud, options).is_some_and(|median| median > options.noise_threshold)
+    let tree = kd_tree(cloud.points());
+    let above = |sheets| {
+        probe_median(cloud, &tree, options, sheets).is_some_and(|m| m > options.noise_threshold)
+    };
+    above(false) && (cloud.normals().is_some() || above(true))
 }
 
 /// A smoothed cloud, and for each of its points found on one face of a thin wall, that
@@ -302,9 +389,9 @@ mod tests {
     }
 
     #[test]
-    fn a_wall_thinner_than_the_sampling_is_noise_only_without_normals() {
+    fn a_wall_thinner_than_the_sampling_is_not_taken_for_noise() {
         // Both faces of a 1 × 1 wall 0.01 thick, 400 samples each (spacing about 0.05): the
-        // nearest neighbours of a sample reach across the wall.
+        // nearest neighbours of a sample reach across the wall, but as a second sheet.
         use rand::Rng;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(6);
         let (mut points, mut normals) = (Vec::new(), Vec::new());
@@ -316,8 +403,20 @@ mod tests {
         }
         let options = SmoothOptions::default();
         let bare = PointCloud::new(points.clone(), None).unwrap();
-        assert!(is_noisy(&bare, &options));
-        let with_normals = PointCloud::new(points, Some(normals)).unwrap();
+        let both_sheets = probe_median(&bare, &kd_tree(bare.points()), &options, false).unwrap();
+        assert!(both_sheets > options.noise_threshold, "{both_sheets}");
+        assert!(
+            !is_noisy(&bare, &options),
+            "{:?}",
+            noise_probe(&bare, &options)
+        );
+        let with_normals = PointCloud::new(points.clone(), Some(normals)).unwrap();
         assert!(!is_noisy(&with_normals, &options));
+        // The dev set's noise (0.5 % of the diagonal) blurs the two sheets into one layer.
+        let noise = Normal::new(0.0, 0.005 * 2.0_f64.sqrt()).unwrap();
+        let noisy = (points.iter())
+            .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
+            .collect();
+        assert!(is_noisy(&PointCloud::new(noisy, None).unwrap(), &options));
     }
 }
