@@ -123,10 +123,7 @@ impl Tetrahedralization {
         let shield = shield::shield(samples, options.shield_points);
         let mut points = samples.to_vec();
         points.extend_from_slice(&shield);
-        let delaunay = Delaunay3::new(&points).map_err(|e| match e {
-            DelaunayError::TooFewPoints => ReconstructError::TooFewPoints(samples.len()),
-            DelaunayError::Coplanar => ReconstructError::Coplanar,
-        })?;
+        let delaunay = tetrahedralized(&points, samples.len())?;
         Ok(Self::of(delaunay, samples.len(), started))
     }
 
@@ -153,10 +150,7 @@ impl Tetrahedralization {
                     .filter(|&(i, _)| !is_removed.get(i).is_some_and(|&r| r))
                     .map(|(_, p)| *p)
                     .collect();
-                Delaunay3::new(&kept).map_err(|e| match e {
-                    DelaunayError::TooFewPoints => ReconstructError::TooFewPoints(n_samples),
-                    DelaunayError::Coplanar => ReconstructError::Coplanar,
-                })?
+                tetrahedralized(&kept, n_samples)?
             }
         };
         Ok(Self::of(delaunay, n_samples, started))
@@ -216,6 +210,14 @@ impl Tetrahedralization {
             labelling_ms,
         })
     }
+}
+
+/// The Delaunay tetrahedralization of `points`, the first `n_samples` of them samples.
+fn tetrahedralized(points: &[Point], n_samples: usize) -> Result<Delaunay3, ReconstructError> {
+    Delaunay3::new(points).map_err(|e| match e {
+        DelaunayError::TooFewPoints => ReconstructError::TooFewPoints(n_samples),
+        DelaunayError::Coplanar => ReconstructError::Coplanar,
+    })
 }
 
 #[cfg(test)]
