@@ -501,7 +501,7 @@ components:
             minItems: 3
             maxItems: 3
         normals:
-          description: One outward normal per point.
+          description: One outward normal per point. A point whose normal is NaN or zero is dropped with the non-finite ones while such points are at most 10 % of the cloud; beyond that the normals are ignored.
           type: array
           items:
             $ref: '#/components/schemas/Vec3'
@@ -622,7 +622,7 @@ components:
           description: Convexity of the decomposition (Σ part volumes / Σ part hull volumes) minus the object's; 0 when it was not segmented.
           type: number
         points_in:
-          description: Points the body held, non-finite ones included.
+          description: Points the body held, non-finite ones (and ones dropped for an unusable normal) included.
           type: integer
           minimum: 0
         points_used:
