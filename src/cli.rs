@@ -5,13 +5,14 @@ mod healthcheck;
 mod serve;
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use serde_json::{Value, json};
 
 use crate::descriptor::DescriptorOptions;
+use crate::geometry::PointCloud;
 use crate::grasp::{GraspOptions, HandKind};
 use crate::io::{CloudFormat, MeshFormat, read_cloud_file, write_mesh};
 use crate::planner::{Analysis, AnalyzeOptions, Cancel, PlanOptions, analyze, plan};
@@ -99,6 +100,7 @@ fn run_analyze(args: AnalyzeArgs) -> Result<Value, String> {
         None => None,
     };
     let cloud = read_cloud_file(&args.file, args.format).map_err(|e| e.to_string())?;
+    warn_of_discarded_normals(&cloud, &args.file);
     let options = analyze_options(args.seed, &args.include);
     let analysis = analyze(&cloud, &options, &Cancel::new())
         .map_err(|e| format!("{}: {e}", args.file.display()))?;
@@ -193,6 +195,7 @@ struct GraspArgs {
 
 fn run_grasp(args: GraspArgs) -> Result<Value, String> {
     let cloud = read_cloud_file(&args.file, args.format).map_err(|e| e.to_string())?;
+    warn_of_discarded_normals(&cloud, &args.file);
     let options = PlanOptions {
         analyze: analyze_options(args.seed, &args.include),
         grasp: GraspOptions {
@@ -219,4 +222,14 @@ fn run_grasp(args: GraspArgs) -> Result<Value, String> {
     });
     add_included(&mut output, &plan.analysis, &args.include);
     Ok(output)
+}
+
+/// Tells on stderr that `file`'s normals were given but are not used.
+fn warn_of_discarded_normals(cloud: &PointCloud, file: &Path) {
+    if cloud.discarded_normals() {
+        eprintln!(
+            "warning: {}: the normals are ignored: over 10 % of them are NaN or zero",
+            file.display()
+        );
+    }
 }

@@ -145,3 +145,33 @@ async fn ply_and_pcd_of_the_same_points_give_the_same_object_and_model_ply_is_pl
     assert_eq!(answers[0], answers[2]);
     server.stop().await;
 }
+
+#[test]
+fn the_command_line_warns_when_a_cloud_s_normals_are_ignored() {
+    // The dev duck as XYZ with normals, every fourth of them zeroed: over 10 % unusable.
+    let ply = data_file("objects/duck/full.ply");
+    let cloud = read_cloud(&ply, CloudFormat::Ply).expect("dev cloud reads");
+    let normals = cloud.normals().expect("the full cloud has normals");
+    let mut xyz = String::new();
+    for (i, (p, n)) in cloud.points().iter().zip(normals).enumerate() {
+        let n = if i % 4 == 0 {
+            [0.0; 3]
+        } else {
+            [n.x, n.y, n.z]
+        };
+        xyz += &format!("{} {} {} {} {} {}\n", p.x, p.y, p.z, n[0], n[1], n[2]);
+    }
+    let file =
+        std::env::temp_dir().join(format!("graspd-zeroed-normals-{}.xyz", std::process::id()));
+    std::fs::write(&file, xyz).expect("temporary file");
+    let output = Command::new(env!("CARGO_BIN_EXE_graspd"))
+        .args(["analyze", &file.display().to_string()])
+        .output()
+        .expect("graspd runs");
+    std::fs::remove_file(&file).ok();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    assert!(stderr.contains("the normals are ignored"), "{stderr}");
+    let answer: Value = serde_json::from_slice(&output.stdout).expect("stdout is JSON");
+    assert_eq!(answer["points_in"], cloud.len());
+}

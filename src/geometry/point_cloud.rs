@@ -28,6 +28,8 @@ pub struct PointCloud {
     normals: Option<Vec<Vector>>,
     /// How many raw points were dropped because a coordinate was NaN or infinite.
     dropped_non_finite: usize,
+    /// Whether the input had normals, discarded for too many unusable ones.
+    discarded_normals: bool,
 }
 
 impl PointCloud {
@@ -59,6 +61,7 @@ impl PointCloud {
         };
         let raw_len = raw_points.len();
         let finite_len = raw_points.iter().filter(|p| finite(p)).count();
+        let given_normals = raw_normals.is_some();
         let raw_normals = raw_normals.filter(|normals| {
             let unusable = (raw_points.iter().zip(normals))
                 .filter(|(p, n)| finite(p) && unit(n).is_none())
@@ -88,6 +91,7 @@ impl PointCloud {
             });
         }
         Ok(Self {
+            discarded_normals: given_normals && normals.is_none(),
             points,
             normals,
             dropped_non_finite,
@@ -120,6 +124,12 @@ impl PointCloud {
         self.dropped_non_finite
     }
 
+    /// Whether the input gave normals that were discarded, more than [`MAX_UNUSABLE_NORMALS`]
+    /// of them NaN or zero.
+    pub fn discarded_normals(&self) -> bool {
+        self.discarded_normals
+    }
+
     /// A cloud of the points (and normals) at `indices`, in that order.
     ///
     /// # Panics
@@ -133,6 +143,7 @@ impl PointCloud {
                 .as_ref()
                 .map(|n| indices.iter().map(|&i| n[i]).collect()),
             dropped_non_finite: self.dropped_non_finite,
+            discarded_normals: self.discarded_normals,
         }
     }
 
@@ -194,7 +205,8 @@ mod tests {
         normals[11] = Vector::zeros();
         let many = PointCloud::new(points, Some(normals)).unwrap();
         assert_eq!((many.len(), many.dropped_non_finite()), (20, 0));
-        assert!(many.normals().is_none());
+        assert!(many.normals().is_none() && many.discarded_normals());
+        assert!(!few.discarded_normals());
     }
 
     #[test]

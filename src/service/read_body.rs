@@ -10,5 +10,8 @@ pub fn read_body(body: bytes::Bytes, format: CloudFormat) -> Result<PointCloud, 
     let cloud = tracing::info_span!("read_cloud", format = %format, bytes = body.len())
         .in_scope(|| read_cloud(&body, format))?;
     drop(body);
+    if cloud.discarded_normals() {
+        tracing::warn!("the cloud's normals are ignored: over 10 % of them are NaN or zero");
+    }
     Ok(cloud)
 }
