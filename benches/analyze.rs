@@ -1,7 +1,8 @@
 //! Issue 2's benchmarks: `analyze` of a 10,000-point cloud end to end (≤ 100 ms median; the
 //! paper needed about 4.3 s for these stages), and meshing 2,000 points (≤ 30 ms), with the
-//! Delaunay tetrahedralization alone and the convex hull of 10,000 points (with parry's, which
-//! ours replaced, beside it, and the widening by the normals); and issue 5's whole grasp for
+//! Delaunay tetrahedralization alone, five points removed from it in place (with the rebuild it
+//! replaced beside it), and the convex hull of 10,000 points (with parry's, which ours
+//! replaced, beside it, and the widening by the normals); and issue 5's whole grasp for
 //! 10,000-point clouds.
 //! Run with `cargo bench --bench analyze`.
 //!
@@ -17,11 +18,11 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use graspd::cloud::{SmoothOptions, smooth};
 use graspd::geometry::{
-    Delaunay3, NormalHullOptions, PointCloud, convex_hull, convex_hull_with_sources, normal_hull,
-    surface_sample,
+    Delaunay3, NormalHullOptions, Point, PointCloud, convex_hull, convex_hull_with_sources,
+    normal_hull, surface_sample,
 };
 use graspd::planner::{AnalyzeOptions, Cancel, PlanOptions, analyze, plan};
-use graspd::reconstruct::{ReconstructOptions, reconstruct};
+use graspd::reconstruct::{ReconstructOptions, Tetrahedralization, reconstruct};
 
 fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("analyze");
@@ -85,6 +86,21 @@ fn benches(c: &mut Criterion) {
         });
         group.bench_function(format!("delaunay {id}, 2000 points"), |b| {
             b.iter(|| Delaunay3::new(black_box(cloud.points())))
+        });
+        // Re-closing without five points (as long-face spikes are removed): in place, and
+        // rebuilt from the rest as before.
+        let options = ReconstructOptions::default();
+        let tetrahedra = Tetrahedralization::new(cloud.points(), &options).expect("a solid");
+        let removed = [100, 500, 900, 1300, 1700];
+        let kept: Vec<Point> = (cloud.points().iter().enumerate())
+            .filter(|(i, _)| !removed.contains(&(*i as u32)))
+            .map(|(_, p)| *p)
+            .collect();
+        group.bench_function(format!("without 5 of {id}'s 2000 points, in place"), |b| {
+            b.iter(|| tetrahedra.without(black_box(&removed)))
+        });
+        group.bench_function(format!("without 5 of {id}'s 2000 points, rebuilt"), |b| {
+            b.iter(|| Tetrahedralization::new(black_box(&kept), &options))
         });
     }
     // Issue 5: the whole grasp (analysis, segmentation, triplet search, hand) for a
