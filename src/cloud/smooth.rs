@@ -182,39 +182,59 @@ fn project_on_quadric(p: &Point, neighbours: &[Point]) -> Point {
 /// is flatter (see [`own_sheet`]).
 pub fn noise_probe(cloud: &PointCloud, options: &SmoothOptions) -> Option<Real> {
     let tree = kd_tree(cloud.points());
-    probe_median(cloud, &tree, options, cloud.normals().is_none())
+    let (probed, plain) = probe_flatness(cloud, &tree, options)?;
+    Some(match cloud.normals() {
+        Some(_) => median(&plain),
+        None => median(&on_own_sheets(cloud, &tree, options, &probed, &plain)),
+    })
 }
 
-/// The median of [`noise_probe`] (`cloud` indexed by `tree`), the points' own sheets looked
-/// for or not.
-fn probe_median(
+/// The points probed (`cloud` indexed by `tree`) and the flatness of their smallest
+/// neighbourhoods; `None` for fewer than four points.
+fn probe_flatness(
     cloud: &PointCloud,
     tree: &ImmutableKdTree<f64, 3>,
     options: &SmoothOptions,
-    sheets: bool,
-) -> Option<Real> {
+) -> Option<(Vec<usize>, Vec<Real>)> {
     let probe = NonZero::new(options.probe_neighbours.min(cloud.len()))?;
     if cloud.len() < 4 {
         return None;
     }
-    let points = cloud.points();
     // The median is estimated on every k-th point, at most PROBE_POINTS of them (its
     // standard error on 2,000 points is far below the margin around the threshold), with the
     // neighbourhoods taken in the whole cloud.
-    let stride = points.len().div_ceil(PROBE_POINTS);
-    let probed: Vec<usize> = (0..points.len()).step_by(stride).collect();
-    let mut ratios: Vec<Real> = probed
-        .par_iter()
-        .map(|&i| {
-            let flatness = PrincipalFrame::of(&neighbourhood(cloud, i, tree, probe)).flatness();
-            let own = sheets
-                .then(|| own_sheet(points, i, tree, probe, options.fit_neighbours))
-                .flatten();
+    let stride = cloud.len().div_ceil(PROBE_POINTS);
+    let probed: Vec<usize> = (0..cloud.len()).step_by(stride).collect();
+    let flatness = (probed.par_iter())
+        .map(|&i| PrincipalFrame::of(&neighbourhood(cloud, i, tree, probe)).flatness())
+        .collect();
+    Some((probed, flatness))
+}
+
+/// Each `probed` point's `plain` flatness, or its own sheet's where that is flatter (see
+/// [`own_sheet`]).
+fn on_own_sheets(
+    cloud: &PointCloud,
+    tree: &ImmutableKdTree<f64, 3>,
+    options: &SmoothOptions,
+    probed: &[usize],
+    plain: &[Real],
+) -> Vec<Real> {
+    let probe =
+        NonZero::new(options.probe_neighbours.min(cloud.len())).unwrap_or(NonZero::<usize>::MIN);
+    (probed.par_iter().zip(plain))
+        .map(|(&i, &flatness)| {
+            let own = own_sheet(cloud.points(), i, tree, probe, options.fit_neighbours);
             own.map_or(flatness, |own| own.flatness().min(flatness))
         })
-        .collect();
-    let middle = ratios.len() / 2;
-    Some(*ratios.select_nth_unstable_by(middle, Real::total_cmp).1)
+        .collect()
+}
+
+/// The median of `values` (not empty).
+fn median(values: &[Real]) -> Real {
+    let mut values = values.to_vec();
+    let middle = values.len() / 2;
+    *values.select_nth_unstable_by(middle, Real::total_cmp).1
 }
 
 /// A split of heights is two sheets when the sum of squares about the two means is at most
@@ -280,10 +300,13 @@ fn own_sheet(
 /// median is above.
 pub fn is_noisy(cloud: &PointCloud, options: &SmoothOptions) -> bool {
     let tree = kd_tree(cloud.points());
-    let above = |sheets| {
-        probe_median(cloud, &tree, options, sheets).is_some_and(|m| m > options.noise_threshold)
+    let Some((probed, plain)) = probe_flatness(cloud, &tree, options) else {
+        return false;
     };
-    above(false) && (cloud.normals().is_some() || above(true))
+    let over = |values: &[Real]| median(values) > options.noise_threshold;
+    over(&plain)
+        && (cloud.normals().is_some()
+            || over(&on_own_sheets(cloud, &tree, options, &probed, &plain)))
 }
 
 /// A smoothed cloud, and for each of its points found on one face of a thin wall, that
@@ -403,7 +426,8 @@ mod tests {
         }
         let options = SmoothOptions::default();
         let bare = PointCloud::new(points.clone(), None).unwrap();
-        let both_sheets = probe_median(&bare, &kd_tree(bare.points()), &options, false).unwrap();
+        let (_, plain) = probe_flatness(&bare, &kd_tree(bare.points()), &options).unwrap();
+        let both_sheets = median(&plain);
         assert!(both_sheets > options.noise_threshold, "{both_sheets}");
         assert!(
             !is_noisy(&bare, &options),

@@ -104,6 +104,13 @@ pub(super) fn coord(p: &Point) -> Coord3D<Real> {
     }
 }
 
+/// The orientation (exact, `orient3d`) of the tetrahedron on `points` `v`: positive when its
+/// vertices are in positive order.
+fn orient(points: &[Point], v: [u32; 4]) -> Real {
+    let p = |i: usize| coord(&points[v[i] as usize]);
+    orient3d(p(0), p(1), p(2), p(3))
+}
+
 /// The Morton (Z-order) key of each point, quantised on a 2^10 grid over the bounding box.
 fn morton_keys(points: &[Point]) -> Vec<u32> {
     let (lo, hi) = super::point_cloud::bounding_box(points);
@@ -310,8 +317,7 @@ impl Builder {
     }
 
     fn orient(&self, v: [u32; 4]) -> Real {
-        let p = |i: usize| coord(&self.points[v[i] as usize]);
-        orient3d(p(0), p(1), p(2), p(3))
+        orient(&self.points, v)
     }
 
     /// Finds a tetrahedron containing point `p` (closed), by a stochastic visibility walk.

@@ -228,16 +228,21 @@ mod tests {
     use super::*;
     use crate::geometry::MassProperties;
 
-    #[test]
-    fn a_zero_guide_labels_as_no_guide() {
-        // A rough sphere, whose slivers the labelling has to decide.
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
-        let points: Vec<Point> = (0..2000)
+    /// `n` points on the unit sphere, their radii 1 ± 1 % in a fixed pattern.
+    fn rough_sphere(n: usize, seed: u64) -> Vec<Point> {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        (0..n)
             .map(|i| {
                 let [x, y, z]: [f64; 3] = UnitSphere.sample(&mut rng);
                 Point::new(x, y, z) * (1.0 + 0.02 * ((i * 37 % 11) as f64 / 10.0 - 0.5))
             })
-            .collect();
+            .collect()
+    }
+
+    #[test]
+    fn a_zero_guide_labels_as_no_guide() {
+        // A rough sphere, whose slivers the labelling has to decide.
+        let points = rough_sphere(2000, 4);
         let options = ReconstructOptions {
             min_confidence: 0.0,
             ..Default::default()
@@ -253,13 +258,7 @@ mod tests {
     fn samples_removed_in_place_mesh_as_if_never_there() {
         // Points removed from within the samples' bounding box leave the shield as it was, so
         // a tetrahedralization built anew from the others is the oracle. A rough sphere.
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
-        let points: Vec<Point> = (0..1500)
-            .map(|i| {
-                let [x, y, z]: [f64; 3] = UnitSphere.sample(&mut rng);
-                Point::new(x, y, z) * (1.0 + 0.02 * ((i * 37 % 11) as f64 / 10.0 - 0.5))
-            })
-            .collect();
+        let points = rough_sphere(1500, 5);
         let options = ReconstructOptions::default();
         let tetrahedra = Tetrahedralization::new(&points, &options).unwrap();
         let removed = [3, 4, 500, 501, 1499];

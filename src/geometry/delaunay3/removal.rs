@@ -10,9 +10,7 @@
 
 use std::collections::HashMap;
 
-use robust::orient3d;
-
-use super::{Delaunay3, NO_TET, Tet, coord, morton_keys, morton_ranks, numbered};
+use super::{Delaunay3, NO_TET, Tet, morton_keys, morton_ranks, numbered, orient};
 use crate::geometry::{Point, Real, point_cloud::bounding_box};
 
 impl Delaunay3 {
@@ -53,12 +51,12 @@ impl Delaunay3 {
             }
         }
         // The cavity's other vertices, and their own tetrahedralization.
-        let mut local = vec![NO_TET; self.points.len()];
+        let mut in_link = vec![false; self.points.len()];
         let mut link: Vec<u32> = Vec::new();
         for &t in &cavity {
             for v in self.tets[t].vertices {
-                if !is_removed[v as usize] && local[v as usize] == NO_TET {
-                    local[v as usize] = link.len() as u32;
+                if !is_removed[v as usize] && !in_link[v as usize] {
+                    in_link[v as usize] = true;
                     link.push(v);
                 }
             }
@@ -111,7 +109,7 @@ impl Delaunay3 {
                 let on_cavity_side = |&&(s, j): &&(usize, usize)| {
                     let mut v = tet.vertices;
                     v[i] = corners(s)[j];
-                    self.orient(v) > 0.0
+                    orient(&self.points, v) > 0.0
                 };
                 let candidates = faces.get(&key(face(tet.vertices, i)))?;
                 let &(s, j) = candidates.iter().find(on_cavity_side)?;
@@ -205,11 +203,6 @@ impl Delaunay3 {
             duplicates,
             input_len,
         })
-    }
-
-    fn orient(&self, v: [u32; 4]) -> Real {
-        let p = |i: usize| coord(&self.points[v[i] as usize]);
-        orient3d(p(0), p(1), p(2), p(3))
     }
 }
 
