@@ -6,9 +6,10 @@
 //! diagonal, and 2 % outliers in the bounding box enlarged by 25 % on every side; volume
 //! within 6 %), `sparse` (800 points with normals; volume within 10 %) and `rescan` (3,000
 //! points without normals, as the holdout's rescans; volume within 6 %, the bound of the dev
-//! rescans' s³ test).
+//! rescans' s³ test); `view` (5,000 points with normals, the holdout's single views: a closed
+//! mesh or a typed error).
 //!
-//! `cargo run --release --example holdout_sizes [full,noisy,sparse,rescan] [first copy]`
+//! `cargo run --release --example holdout_sizes [full,noisy,sparse,rescan,view] [first copy]`
 //! (copies 0–2 by default; another first copy draws three other clouds of each kind).
 
 #[path = "../tests/common/mod.rs"]
@@ -24,7 +25,7 @@ const COPIES: u64 = 3;
 fn main() {
     let kinds = std::env::args()
         .nth(1)
-        .unwrap_or_else(|| "full,noisy,sparse,rescan".to_string());
+        .unwrap_or_else(|| "full,noisy,sparse,rescan,view".to_string());
     let first: u64 = std::env::args()
         .nth(2)
         .map_or(0, |a| a.parse().expect("the first copy is a number"));
@@ -36,6 +37,10 @@ fn main() {
         ..Default::default()
     };
     for kind in kinds.split(',') {
+        if kind == "view" {
+            views(first);
+            continue;
+        }
         let (mut errors, mut outside) = (Vec::new(), Vec::new());
         for object in common::objects() {
             let id = object["id"].as_str().unwrap();
@@ -58,7 +63,7 @@ fn main() {
                             0.06,
                         )
                     }
-                    _ => panic!("kinds are full, noisy, sparse and rescan"),
+                    _ => panic!("kinds are full, noisy, sparse, rescan and view"),
                 };
                 let (error, com) = match analyze(&cloud, &options, &Cancel::new()) {
                     Ok(a) => (
@@ -82,4 +87,33 @@ fn main() {
             errors[errors.len() / 2]
         );
     }
+}
+
+/// Single views at the holdout's size (5,000 points with normals): each must give a closed
+/// mesh or a typed error. Prints how many gave which, and the median time of an analysis.
+fn views(first: u64) {
+    let (mut closed, mut open, mut errors, mut times) = (0, Vec::new(), Vec::new(), Vec::new());
+    for object in common::objects() {
+        let id = object["id"].as_str().unwrap();
+        let mesh = common::true_mesh(id);
+        for copy in first..first + COPIES {
+            let cloud = common::single_view(&mesh, 5_000, 500 + copy);
+            let started = std::time::Instant::now();
+            let outcome = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new());
+            times.push(started.elapsed().as_secs_f64() * 1e3);
+            match outcome {
+                Ok(a) if a.mesh.topology().is_closed_manifold() => closed += 1,
+                Ok(_) => open.push(format!("{id}/{copy}")),
+                Err(e) => errors.push(format!("{id}/{copy} {}", e.code())),
+            }
+        }
+    }
+    times.sort_by(f64::total_cmp);
+    println!(
+        "view: {closed} of {} closed, {} typed errors {errors:?}, {} open {open:?}; median {:.0} ms",
+        times.len(),
+        errors.len(),
+        open.len(),
+        times[times.len() / 2]
+    );
 }

@@ -242,10 +242,17 @@ fn sparse_clouds_give_closed_meshes_within_ten_percent() {
 fn single_views_give_a_closed_mesh_or_a_typed_error() {
     for object in common::objects() {
         let id = object["id"].as_str().unwrap();
-        let cloud = common::cloud(&format!("objects/{id}/view.ply"));
-        match analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()) {
-            Ok(analysis) => assert!(analysis.mesh.topology().is_closed_manifold(), "{id}"),
-            Err(e) => eprintln!("view {id}: {e} ({})", e.code()),
+        // The dev set's view (1,000 points), and one at the holdout's size (5,000) drawn from
+        // the true mesh by the same recipe.
+        let dev = common::cloud(&format!("objects/{id}/view.ply"));
+        let holdout = common::single_view(&common::true_mesh(id), 5_000, 500);
+        for (cloud, size) in [(dev, "dev"), (holdout, "5,000-point")] {
+            match analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()) {
+                Ok(analysis) => {
+                    assert!(analysis.mesh.topology().is_closed_manifold(), "{id} {size}")
+                }
+                Err(e) => eprintln!("{size} view {id}: {e} ({})", e.code()),
+            }
         }
     }
 }

@@ -92,3 +92,47 @@ pub fn noisy_copy(full: &PointCloud, diagonal: f64, seed: u64) -> PointCloud {
     points.shuffle(&mut rng);
     PointCloud::new(points, None).unwrap()
 }
+
+/// A single view of `mesh` drawn by the recipe of the data set's README: a pinhole camera at
+/// distance max(0.5 m, 4 r) from the bounding box's centre (r the largest vertex distance
+/// from it) in a random direction, looking at the centre; rays uniform over the image square
+/// that covers the object, until `n` of them hit; the first hit of each, with the face's
+/// outward normal; then a uniform random subset of exactly `n` hits, shuffled.
+pub fn single_view(mesh: &TriMesh, n: usize, seed: u64) -> PointCloud {
+    let rays = graspd::geometry::SurfaceRays::new(mesh).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (lo, hi) = bounding_box(&mesh.vertices);
+    let centre = Point::from((lo.coords + hi.coords) / 2.0);
+    let r = (mesh.vertices.iter())
+        .map(|v| (v - centre).norm())
+        .fold(0.0, f64::max);
+    let distance = (4.0 * r).max(0.5);
+    let toward: [f64; 3] = rand_distr::UnitSphere.sample(&mut rng);
+    let camera = centre + Vector::from(toward) * distance;
+    let forward = (centre - camera).normalize();
+    let helper = match forward.x.abs() < 0.9 {
+        true => Vector::x(),
+        false => Vector::y(),
+    };
+    let right = forward.cross(&helper).normalize();
+    let up = right.cross(&forward);
+    let half = (r / distance).asin().tan();
+    let (mut points, mut normals, mut crossings) = (Vec::new(), Vec::new(), Vec::new());
+    while points.len() < n {
+        let (x, y) = (rng.random_range(-half..half), rng.random_range(-half..half));
+        let direction = (forward + right * x + up * y).normalize();
+        crossings.clear();
+        rays.crossings(&camera, &direction, &mut crossings);
+        let first = crossings.iter().min_by(|a, b| a.t.total_cmp(&b.t));
+        if let Some(hit) = first {
+            points.push(camera + direction * hit.t);
+            normals.push(rays.normal(hit.face));
+        }
+    }
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.shuffle(&mut rng);
+    order.truncate(n);
+    let points = order.iter().map(|&i| points[i]).collect();
+    let normals = order.iter().map(|&i| normals[i]).collect();
+    PointCloud::new(points, Some(normals)).unwrap()
+}
