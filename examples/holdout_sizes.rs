@@ -1,8 +1,9 @@
 //! The dev objects at the holdout's cloud sizes (issue 2): the dev set's clouds are smaller
 //! than the holdout's (full 10,000 points, sparse 800), so fresh clouds are drawn from each
 //! object's true mesh by the data README's recipes, three of each kind, and analysed:
-//! `full` (10,000 points with normals; volume within 3 % and centre of mass within 1 % of the
-//! diagonal), `noisy` (those points plus N(0, σ²) on every coordinate, σ = 0.5 % of the
+//! `full` (10,000 points with normals; volume within 3 %, and, reported apart, the dev set's
+//! other bounds: confidence ≥ 0.95, centre of mass within 1 % of the diagonal, hull volume
+//! within 2 %, convexity within 0.03), `noisy` (those points plus N(0, σ²) on every coordinate, σ = 0.5 % of the
 //! diagonal, and 2 % outliers in the bounding box enlarged by 25 % on every side; volume
 //! within 6 %), `sparse` (800 points with normals; volume within 10 %) and `rescan` (3,000
 //! points without normals, as the holdout's rescans; volume within 6 %, the bound of the dev
@@ -41,13 +42,15 @@ fn main() {
             views(first);
             continue;
         }
-        let (mut errors, mut outside) = (Vec::new(), Vec::new());
+        let (mut errors, mut outside, mut off_other) = (Vec::new(), Vec::new(), Vec::new());
         for object in common::objects() {
             let id = object["id"].as_str().unwrap();
             let mesh = common::true_mesh(id);
             let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
             let volume = object["volume"].as_f64().unwrap();
             let center_of_mass = common::point(&object["center_of_mass"]);
+            let hull_volume = object["convex_hull_volume"].as_f64().unwrap();
+            let convexity_ratio = object["convexity_ratio"].as_f64().unwrap();
             for copy in first..first + COPIES {
                 let (cloud, bound) = match kind {
                     "full" => (surface_sample(&mesh, 10_000, 100 + copy).unwrap(), 0.03),
@@ -65,16 +68,33 @@ fn main() {
                     }
                     _ => panic!("kinds are full, noisy, sparse, rescan and view"),
                 };
-                let (error, com) = match analyze(&cloud, &options, &Cancel::new()) {
-                    Ok(a) => (
-                        a.object.volume / volume - 1.0,
-                        (Point::from(a.object.center_of_mass) - center_of_mass).norm() / diagonal,
-                    ),
-                    Err(_) => (f64::NAN, f64::NAN),
-                };
-                let within = error.abs() <= bound && (kind != "full" || com <= 0.01);
+                let analysis = analyze(&cloud, &options, &Cancel::new());
+                let error = analysis
+                    .as_ref()
+                    .map_or(f64::NAN, |a| a.object.volume / volume - 1.0);
+                // A failed analysis (NaN) is outside too.
+                let within = error.abs() <= bound;
                 if !within {
                     outside.push(format!("{id}/{copy} {error:+.3}"));
+                }
+                // A full cloud is also held to the dev set's other bounds.
+                if let (Ok(a), "full") = (&analysis, kind) {
+                    let a = &a.object;
+                    let com = (Point::from(a.center_of_mass) - center_of_mass).norm() / diagonal;
+                    let hull = a.hull_volume / hull_volume - 1.0;
+                    let convexity = a.convexity - convexity_ratio;
+                    let others = [
+                        (
+                            a.mesh_confidence < 0.95,
+                            format!("confidence {:.3}", a.mesh_confidence),
+                        ),
+                        (com > 0.01, format!("centre of mass {com:.4}")),
+                        (hull.abs() > 0.02, format!("hull {hull:+.3}")),
+                        (convexity.abs() > 0.03, format!("convexity {convexity:+.3}")),
+                    ];
+                    for (_, what) in others.iter().filter(|(off, _)| *off) {
+                        off_other.push(format!("{id}/{copy} {what}"));
+                    }
                 }
                 errors.push(error.abs());
             }
@@ -86,6 +106,12 @@ fn main() {
             errors.len(),
             errors[errors.len() / 2]
         );
+        if kind == "full" {
+            println!(
+                "full, off the other bounds: {} {off_other:?}",
+                off_other.len()
+            );
+        }
     }
 }
 
