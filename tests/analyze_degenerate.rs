@@ -75,6 +75,31 @@ fn two_million_points_are_reduced_and_analysed() {
 }
 
 #[test]
+fn a_cloud_far_from_the_origin_measures_as_near_it() {
+    // A robot's world frame (a site's map, UTM) can put the object kilometres away.
+    let near = sphere(2_000, 0.05);
+    let at_origin = analyze_points(near.clone()).unwrap().object;
+    for shift in [1e4, 1e5, 5e6] {
+        let offset = graspd::geometry::Vector::new(shift, -2.0 * shift, 0.3 * shift);
+        let far = analyze_points(near.iter().map(|p| p + offset).collect()).unwrap();
+        let object = &far.object;
+        assert!(far.mesh.topology().is_closed_manifold(), "{shift}");
+        for (what, there, here) in [
+            ("volume", object.volume, at_origin.volume),
+            ("hull volume", object.hull_volume, at_origin.hull_volume),
+        ] {
+            assert!(
+                (there / here - 1.0).abs() < 1e-6,
+                "{what} {there} vs {here}"
+            );
+        }
+        let moved = Point::from(object.center_of_mass) - offset;
+        let error = (moved - Point::from(at_origin.center_of_mass)).norm();
+        assert!(error < 1e-6, "centre of mass off by {error} m at {shift}");
+    }
+}
+
+#[test]
 fn a_cancelled_analysis_stops_with_cancelled() {
     let cancel = Cancel::new();
     cancel.cancel();

@@ -49,12 +49,15 @@ pub fn convex_hull_with_sources(points: &[Point]) -> Result<(TriMesh, Vec<u32>),
     let mut hull = Quickhull::new(points, simplex);
     hull.run();
     let (mesh, sources) = hull.into_mesh();
-    // A hull too thin to measure (all but exactly flat input) is as good as flat.
+    // A hull too thin to measure (all but exactly flat input) is as good as flat. Its volume
+    // is summed about one of its vertices, not the origin: far from the origin (a robot's
+    // world frame), the terms about the origin cancel to rounding noise.
     let diagonal = mesh.bounding_box_diagonal();
+    let o = mesh.vertices[0];
     let volume: Real = (0..mesh.faces.len())
         .map(|f| {
-            let [a, b, c] = mesh.triangle(f);
-            a.coords.dot(&b.coords.cross(&c.coords)) / 6.0
+            let [a, b, c] = mesh.triangle(f).map(|v| v - o);
+            a.dot(&b.cross(&c)) / 6.0
         })
         .sum();
     let thick = volume > 1e-9 * diagonal.powi(3); // false for NaN too
@@ -483,6 +486,34 @@ mod tests {
         assert_hull(&points, &hull);
         assert!((MassProperties::of(&hull).unwrap().volume - 1.0).abs() < 1e-12);
         assert_eq!(hull.vertices.len(), 8, "only the corners are extreme");
+    }
+
+    #[test]
+    fn a_cloud_far_from_the_origin_has_the_same_hull() {
+        // A robot's world frame can put an object kilometres from the origin. Summed about the
+        // origin, the hull's volume (which tells a flat hull) was rounding noise there, of
+        // either sign, and the hull was taken for flat half the time (the dev duck's 2,000
+        // points moved 10⁴ to 10⁵ m: flat; 10³ or 10⁶ m: not). Objects of 10 cm:
+        for seed in 7..11 {
+            let points: Vec<Point> = (random_points(500, seed).iter())
+                .map(|p| Point::from(p.coords * 0.1))
+                .collect();
+            let near = MassProperties::of(&convex_hull(&points).unwrap())
+                .unwrap()
+                .volume;
+            for shift in [1e4, 3e4, 1e5, 3e5, 1e6, 5e6] {
+                let far: Vec<Point> = (points.iter())
+                    .map(|p| p + Vector::new(shift, -2.0 * shift, 0.3 * shift))
+                    .collect();
+                let hull = convex_hull(&far).unwrap();
+                assert_hull(&far, &hull);
+                let volume = MassProperties::of(&hull).unwrap().volume;
+                assert!(
+                    (volume - near).abs() < 1e-6 * near,
+                    "{volume} vs {near} at {shift}"
+                );
+            }
+        }
     }
 
     #[test]
