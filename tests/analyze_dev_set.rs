@@ -257,6 +257,37 @@ fn single_views_give_a_closed_mesh_or_a_typed_error() {
     }
 }
 
+#[test]
+fn clouds_on_a_coarse_grid_are_smoothed_and_keep_the_volume() {
+    // 10,000-point samples rounded to a grid of 0.7 (without normals) or 1.0 (with) of the
+    // decimation radius: taken for clean, these lost 8–30 % (without normals) and 3–4 %
+    // (with) of their volume (`cargo run --release --example quantized_clouds`).
+    let cases = [
+        ("prim_box", 0.7, false),
+        ("teddy", 0.7, false),
+        ("bunny", 0.7, false),
+        ("toy_prism", 0.7, false),
+        ("random_521", 0.7, false),
+        ("prim_capsule", 1.0, true),
+        ("prim_torus", 1.0, true),
+    ];
+    for (id, fraction, with_normals) in cases {
+        let sample = surface_sample(&common::true_mesh(id), 10_000, 3).unwrap();
+        let area = graspd::geometry::convex_hull(sample.points())
+            .unwrap()
+            .surface_area();
+        let step = fraction * (area / (2.43 * 2000.0)).sqrt();
+        let points = (sample.points().iter())
+            .map(|p| p.map(|x| (x / step).round() * step))
+            .collect();
+        let normals = with_normals.then(|| sample.normals().unwrap().to_vec());
+        let cloud = PointCloud::new(points, normals).unwrap();
+        let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
+        let error = analysis.object.volume / common::object(id)["volume"].as_f64().unwrap() - 1.0;
+        assert!(error.abs() <= 0.03, "{id} on a grid of {step}: {error:+.4}");
+    }
+}
+
 /// `p_rescan = s R p_object + t`, from the rescan's record.
 fn transform(rescan: &Value) -> (f64, nalgebra::Matrix3<f64>, Vector) {
     let t = &rescan["transform"];

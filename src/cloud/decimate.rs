@@ -51,7 +51,7 @@ pub fn decimate(
         return cloud.clone();
     }
     let tree = kd_tree(cloud.points());
-    let mut rad = (hull_area / (options.k * n)).sqrt(); // eq. (1)
+    let mut rad = radius(hull_area, options);
     if !(rad.is_finite() && rad > 0.0) {
         rad = cloud.bounding_box_diagonal() / n.sqrt();
     }
@@ -85,6 +85,11 @@ pub fn decimate(
         };
     }
     cloud.select(&best)
+}
+
+/// The radius of eq. (1), rad = sqrt(area(hull) / (k n)), that the decimation starts from.
+pub(super) fn radius(hull_area: Real, options: &DecimateOptions) -> Real {
+    (hull_area / (options.k * options.target as Real)).sqrt()
 }
 
 /// Which neighbours of a kept point the surface still needs.

@@ -1,12 +1,15 @@
 //! Point-cloud preprocessing (paper section II-A and II-B, `SPEC.md` steps 2–5): random
 //! reduction of dense clouds, kNN denoising, constant-density decimation, and interpolation of
-//! sparse clouds through their mesh.
+//! sparse clouds through their mesh; and what tells a noisy cloud (noise, or coordinates on a
+//! coarse grid), its smoothing, and the orientation of normals estimated for a cloud without
+//! them.
 
 mod decimate;
 mod denoise;
 mod interpolate;
 mod layers;
 mod orient;
+mod quantization;
 mod random_reduction;
 mod smooth;
 
@@ -15,5 +18,6 @@ pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
 pub use interpolate::{InterpolateOptions, interpolate};
 pub use layers::WallOptions;
 pub use orient::{Faces, PointAxes, oriented_normals};
+pub use quantization::{grid_step, is_coarsely_quantized};
 pub use random_reduction::random_reduction;
 pub use smooth::{SmoothOptions, Smoothed, is_noisy, noise_probe, smooth};

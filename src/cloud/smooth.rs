@@ -40,6 +40,12 @@ pub struct SmoothOptions {
     pub fit_neighbours: usize,
     /// The search for walls thinner than the neighbourhoods, whose faces are smoothed apart.
     pub walls: WallOptions,
+    /// A cloud without normals whose coordinates lie on a grid coarser than this fraction of
+    /// the decimation radius is smoothed as a noisy one (default 0.25; see
+    /// [`is_coarsely_quantized`](super::is_coarsely_quantized))...
+    pub max_clean_grid: Real,
+    /// ... and a cloud with normals, on a grid coarser than this (default 0.65).
+    pub max_clean_grid_with_normals: Real,
 }
 
 impl Default for SmoothOptions {
@@ -49,6 +55,8 @@ impl Default for SmoothOptions {
             noise_threshold: 0.2,
             fit_neighbours: 16,
             walls: WallOptions::default(),
+            max_clean_grid: 0.25,
+            max_clean_grid_with_normals: 0.65,
         }
     }
 }

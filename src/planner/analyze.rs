@@ -5,7 +5,8 @@ use serde::Serialize;
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
     DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, PointAxes, SmoothOptions, Smoothed,
-    decimate, denoise, interpolate, is_noisy, long_face_vertices, random_reduction, smooth,
+    decimate, denoise, interpolate, is_coarsely_quantized, is_noisy, long_face_vertices,
+    random_reduction, smooth,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
@@ -150,6 +151,12 @@ pub fn analyze_shape(
     let (hull, sources) = timings
         .time("hull", || convex_hull_with_sources(clean.points()))
         .map_err(|_| PlanError::Coplanar)?;
+    let hull_area = hull.surface_area();
+    // A cloud whose coordinates lie on a coarse grid is smoothed as a noisy one.
+    let noisy = noisy
+        || timings.time("denoise", || {
+            is_coarsely_quantized(&clean, hull_area, &options.decimate, &options.smooth)
+        });
     // Paper II-D: the hull of the cloud, every cleaned point rather than the decimated ones,
     // so that extremities the decimation thinned still count, widened by the samples' tangent
     // planes where the cloud has normals (the hull of samples cuts off every corner and cap
@@ -168,8 +175,7 @@ pub fn analyze_shape(
         },
         || {
             let mut mesh_timings = Timings::default();
-            let area = hull.surface_area();
-            let built = build_mesh(&clean, noisy, area, options, cancel, &mut mesh_timings);
+            let built = build_mesh(&clean, noisy, hull_area, options, cancel, &mut mesh_timings);
             (built, mesh_timings)
         },
     );
