@@ -581,7 +581,7 @@ components:
     ObjectFields:
       description: The object's measures, shared by `AnalyzeResponse` and `GraspResponse.object`.
       type: object
-      required: [volume, center_of_mass, principal_axes, surface_area, hull_volume, convexity, mesh_confidence, parts, convexity_gain, points_in, points_used]
+      required: [volume, center_of_mass, principal_axes, surface_area, hull_volume, convexity, mesh_confidence, parts, convexity_gain, points_in, points_used, normals]
       properties:
         volume:
           description: m³, of the reconstructed closed mesh.
@@ -629,6 +629,16 @@ components:
           description: Points used after random reduction and denoising.
           type: integer
           minimum: 0
+        normals:
+          description: >-
+            What the analysis made of the cloud's normals, checked against its convex hull (at
+            a hull vertex the outward normal points out of the hull): `given`, used as they
+            came; `flipped`, given facing inward (as PCL turns them toward a viewpoint inside
+            the object) and turned around; `estimated`, none given, or given with mixed signs
+            (or too many NaN or zero) and ignored, so the analysis estimated and oriented its
+            own.
+          type: string
+          enum: [given, flipped, estimated]
     Mesh:
       type: object
       required: [vertices, faces]

@@ -258,6 +258,29 @@ fn single_views_give_a_closed_mesh_or_a_typed_error() {
 }
 
 #[test]
+fn normals_facing_inward_are_turned_and_normals_of_mixed_signs_replaced() {
+    // Taken as given, inward normals left these meshes refused (confidence 0.005–0.68), and
+    // normals of random sign refused or wrong (the servo horn +267 %).
+    for id in ["prim_box", "duck", "bunny", "servo_horn"] {
+        let full = common::cloud(&format!("objects/{id}/full.ply"));
+        let normals = full.normals().unwrap();
+        let inward = normals.iter().map(|n| -n).collect();
+        let mixed = (normals.iter().enumerate())
+            .map(|(i, n)| if i % 3 == 0 { -n } else { *n })
+            .collect();
+        let volume = common::object(id)["volume"].as_f64().unwrap();
+        for (normals, made) in [(inward, "flipped"), (mixed, "estimated")] {
+            let cloud = PointCloud::new(full.points().to_vec(), Some(normals)).unwrap();
+            let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
+            let object = analysis.object;
+            assert_eq!(serde_json::to_value(object.normals).unwrap(), made, "{id}");
+            let error = object.volume / volume - 1.0;
+            assert!(error.abs() <= 0.03, "{id}, normals {made}: {error:+.4}");
+        }
+    }
+}
+
+#[test]
 fn clouds_on_a_coarse_grid_are_smoothed_and_keep_the_volume() {
     // 10,000-point samples rounded to a grid of 0.7 (without normals) or 1.0 (with) of the
     // decimation radius: taken for clean, these lost 8–30 % (without normals) and 3–4 %

@@ -6,6 +6,7 @@
 
 mod decimate;
 mod denoise;
+mod given_normals;
 mod interpolate;
 mod layers;
 mod orient;
@@ -15,6 +16,7 @@ mod smooth;
 
 pub use decimate::{DecimateOptions, decimate};
 pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
+pub use given_normals::{Normals, outward_normals};
 pub use interpolate::{InterpolateOptions, interpolate};
 pub use layers::WallOptions;
 pub use orient::{Faces, PointAxes, oriented_normals};

@@ -147,6 +147,22 @@ impl PointCloud {
         }
     }
 
+    /// The same cloud with every normal turned around.
+    pub fn with_normals_flipped(&self) -> Self {
+        Self {
+            normals: (self.normals.as_ref()).map(|n| n.iter().map(|n| -n).collect()),
+            ..self.clone()
+        }
+    }
+
+    /// The same cloud without its normals.
+    pub fn without_normals(&self) -> Self {
+        Self {
+            normals: None,
+            ..self.clone()
+        }
+    }
+
     /// The diagonal of the axis-aligned bounding box, metres.
     pub fn bounding_box_diagonal(&self) -> Real {
         let (lo, hi) = bounding_box(&self.points);

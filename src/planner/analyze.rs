@@ -4,9 +4,9 @@ use serde::Serialize;
 
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
-    DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, PointAxes, SmoothOptions, Smoothed,
-    decimate, denoise, interpolate, is_coarsely_quantized, is_noisy, long_face_vertices,
-    random_reduction, smooth,
+    DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, Normals, PointAxes, SmoothOptions,
+    Smoothed, decimate, denoise, interpolate, is_coarsely_quantized, is_noisy, long_face_vertices,
+    outward_normals, random_reduction, smooth,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
@@ -86,6 +86,9 @@ pub struct ObjectReport {
     pub points_in: usize,
     /// Points the mesh was built from.
     pub points_used: usize,
+    /// What was made of the cloud's normals: used as `given`, `flipped` (given facing
+    /// inward), or `estimated` (none given, or of mixed signs and ignored).
+    pub normals: Normals,
 }
 
 /// Everything the analysis found; later stages take the mesh and mass properties from here.
@@ -140,7 +143,6 @@ pub fn analyze_shape(
         random_reduction(cloud, options.max_points, options.seed)
     });
     let (clean, _) = timings.time("denoise", || denoise(&reduced, &options.denoise));
-    let noisy = timings.time("denoise", || is_noisy(&clean, &options.smooth));
     if clean.len() < options.min_points {
         return Err(PlanError::TooFewPoints {
             found: clean.len(),
@@ -152,11 +154,17 @@ pub fn analyze_shape(
         .time("hull", || convex_hull_with_sources(clean.points()))
         .map_err(|_| PlanError::Coplanar)?;
     let hull_area = hull.surface_area();
+    // Normals turned outward, or dropped when their signs are mixed, before anything trusts
+    // them.
+    let (clean, normals) = timings.time("denoise", || outward_normals(clean, &hull, &sources));
+    if normals != Normals::Given && cloud.normals().is_some() {
+        tracing::warn!(?normals, "the cloud's normals do not face outward");
+    }
     // A cloud whose coordinates lie on a coarse grid is smoothed as a noisy one.
-    let noisy = noisy
-        || timings.time("denoise", || {
-            is_coarsely_quantized(&clean, hull_area, &options.decimate, &options.smooth)
-        });
+    let noisy = timings.time("denoise", || {
+        is_noisy(&clean, &options.smooth)
+            || is_coarsely_quantized(&clean, hull_area, &options.decimate, &options.smooth)
+    });
     // Paper II-D: the hull of the cloud, every cleaned point rather than the decimated ones,
     // so that extremities the decimation thinned still count, widened by the samples' tangent
     // planes where the cloud has normals (the hull of samples cuts off every corner and cap
@@ -212,6 +220,7 @@ pub fn analyze_shape(
         convexity_gain: 0.0,
         points_in,
         points_used: samples.len(),
+        normals,
     };
     cancel.check()?;
     let descriptor = match &options.descriptor {
