@@ -259,7 +259,7 @@ fn single_views_give_a_closed_mesh_or_a_typed_error() {
 
 #[test]
 fn normals_facing_inward_are_turned_and_normals_of_mixed_signs_replaced() {
-    // Taken as given, inward normals left these meshes refused (confidence 0.005–0.68), and
+    // Taken as given, inward normals left these meshes refused (confidence 0.005–0.82), and
     // normals of random sign refused or wrong (the servo horn +267 %).
     for id in ["prim_box", "duck", "bunny", "servo_horn"] {
         let full = common::cloud(&format!("objects/{id}/full.ply"));
@@ -283,8 +283,8 @@ fn normals_facing_inward_are_turned_and_normals_of_mixed_signs_replaced() {
 #[test]
 fn clouds_on_a_coarse_grid_are_smoothed_and_keep_the_volume() {
     // 10,000-point samples rounded to a grid of 0.7 (without normals) or 1.0 (with) of the
-    // decimation radius: taken for clean, these lost 8–30 % (without normals) and 3–4 %
-    // (with) of their volume (`cargo run --release --example quantized_clouds`).
+    // decimation radius: taken for clean, the first five lost 8–30 % of their volume, and the
+    // two with normals fell outside 3 % (`cargo run --release --example quantized_clouds`).
     let cases = [
         ("prim_box", 0.7, false),
         ("teddy", 0.7, false),
