@@ -281,29 +281,6 @@ fn normals_facing_inward_are_turned_and_normals_of_mixed_signs_replaced() {
 }
 
 #[test]
-fn clean_clouds_with_many_outliers_are_cleaned_until_none_is_isolated() {
-    // 10 % outliers, uniform in the bounding box enlarged by a quarter on every side: one pass
-    // of the paper's rule left the duck at -29 % and the box at -2.2 %; repeated, -8.6 % and
-    // +1.0 %.
-    use rand::{Rng, SeedableRng};
-    for (id, bound) in [("duck", 0.10), ("prim_box", 0.02)] {
-        let sample = surface_sample(&common::true_mesh(id), 10_000, 5).unwrap();
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
-        let (lo, hi) = graspd::geometry::bounding_box(sample.points());
-        let (lo, extent) = (lo - (hi - lo) * 0.25, (hi - lo) * 1.5);
-        let mut points = sample.points().to_vec();
-        for _ in 0..1_000 {
-            let uniform = Vector::new(rng.random(), rng.random(), rng.random());
-            points.push(lo + extent.component_mul(&uniform));
-        }
-        let cloud = PointCloud::new(points, None).unwrap();
-        let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
-        let error = analysis.object.volume / common::object(id)["volume"].as_f64().unwrap() - 1.0;
-        assert!(error.abs() <= bound, "{id} with 10 % outliers: {error:+.4}");
-    }
-}
-
-#[test]
 fn clouds_on_a_coarse_grid_are_smoothed_and_keep_the_volume() {
     // 10,000-point samples rounded to a grid of 0.7 (without normals) or 1.0 (with) of the
     // decimation radius: taken for clean, the first five lost 8–30 % of their volume, and the

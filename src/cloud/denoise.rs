@@ -4,16 +4,6 @@
 //! points with dᵢ > 3·mean(d) are isolated, and they are removed unless nearly every point is
 //! (r = n_iso / n ≥ 0.99, where "isolated" means nothing). After meshing: faces whose perimeter
 //! exceeds twice the mean are the long faces that link residual noise to the surface.
-//!
-//! Many outliers raise mean(d), and one pass leaves those whose neighbours are other outliers.
-//! A cloud without noise is cleaned again, pass after pass, until a pass finds no isolated
-//! point ([`denoise_repeatedly`]). On the dev duck's, mug's and bunny's 10,000-point samples
-//! with 10 % outliers (uniform in the bounding box enlarged by a quarter on every side), one
-//! pass left 177–196 of the 1,000 and volumes off by −29 %, +40 % and −25 %; repeated,
-//! −8.6 %, +10.7 % and −11 %. With the dev set's 2 %, all within 2.3 % either way. In a noisy
-//! cloud the later passes thin its sparse parts instead (noisy holdout-sized copies: 3 of 90
-//! outside 6 % became 5), and a clean cloud without outliers stops after the first (none of
-//! the dev objects' samples loses a point).
 
 use std::num::NonZero;
 
@@ -75,23 +65,6 @@ pub fn denoise(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usi
     }
     (cloud.select(&keep), isolated)
 }
-
-/// [`denoise`] again and again, until a pass removes nothing (at most [`MAX_PASSES`]), and how
-/// many were removed in all.
-pub fn denoise_repeatedly(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usize) {
-    let (mut clean, mut removed) = denoise(cloud, options);
-    for _ in 1..MAX_PASSES {
-        let (cleaner, more) = denoise(&clean, options);
-        if more == 0 {
-            break;
-        }
-        (clean, removed) = (cleaner, removed + more);
-    }
-    (clean, removed)
-}
-
-/// Passes of [`denoise_repeatedly`], at most (10 % outliers take three or four).
-const MAX_PASSES: usize = 8;
 
 /// The vertices of `mesh` all of whose faces are long (perimeter over twice the mean): points
 /// that residual noise linked to the surface by long edges, to be removed before the mesh is

@@ -15,7 +15,7 @@ mod random_reduction;
 mod smooth;
 
 pub use decimate::{DecimateOptions, decimate};
-pub use denoise::{DenoiseOptions, denoise, denoise_repeatedly, long_face_vertices};
+pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
 pub use given_normals::{Normals, outward_normals};
 pub use interpolate::{InterpolateOptions, interpolate};
 pub use layers::WallOptions;

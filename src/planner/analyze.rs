@@ -5,8 +5,8 @@ use serde::Serialize;
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
     DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, Normals, PointAxes, SmoothOptions,
-    Smoothed, decimate, denoise, denoise_repeatedly, interpolate, is_coarsely_quantized, is_noisy,
-    long_face_vertices, outward_normals, random_reduction, smooth,
+    Smoothed, decimate, denoise, interpolate, is_coarsely_quantized, is_noisy, long_face_vertices,
+    outward_normals, random_reduction, smooth,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
@@ -142,7 +142,7 @@ pub fn analyze_shape(
     let reduced = timings.time("reduce", || {
         random_reduction(cloud, options.max_points, options.seed)
     });
-    let (clean, isolated) = timings.time("denoise", || denoise(&reduced, &options.denoise));
+    let (clean, _) = timings.time("denoise", || denoise(&reduced, &options.denoise));
     if clean.len() < options.min_points {
         return Err(PlanError::TooFewPoints {
             found: clean.len(),
@@ -150,12 +150,10 @@ pub fn analyze_shape(
         });
     }
     cancel.check()?;
-    let hull_of = |cloud: &PointCloud, timings: &mut Timings| {
-        timings
-            .time("hull", || convex_hull_with_sources(cloud.points()))
-            .map_err(|_| PlanError::Coplanar)
-    };
-    let (mut hull, mut sources) = hull_of(&clean, &mut timings)?;
+    let (hull, sources) = timings
+        .time("hull", || convex_hull_with_sources(clean.points()))
+        .map_err(|_| PlanError::Coplanar)?;
+    let hull_area = hull.surface_area();
     // Normals turned outward, or dropped when their signs are mixed, before anything trusts
     // them.
     let (clean, normals) = timings.time("denoise", || outward_normals(clean, &hull, &sources));
@@ -165,27 +163,8 @@ pub fn analyze_shape(
     // A cloud whose coordinates lie on a coarse grid is smoothed as a noisy one.
     let noisy = timings.time("denoise", || {
         is_noisy(&clean, &options.smooth)
-            || is_coarsely_quantized(
-                &clean,
-                hull.surface_area(),
-                &options.decimate,
-                &options.smooth,
-            )
+            || is_coarsely_quantized(&clean, hull_area, &options.decimate, &options.smooth)
     });
-    // A cloud without noise that had outliers is cleaned until none is left isolated (see
-    // `denoise_repeatedly`), and its hull taken again.
-    let clean = match !noisy && isolated > 0 {
-        true => {
-            let (cleaner, more) =
-                timings.time("denoise", || denoise_repeatedly(&clean, &options.denoise));
-            if more > 0 {
-                (hull, sources) = hull_of(&cleaner, &mut timings)?;
-            }
-            cleaner
-        }
-        false => clean,
-    };
-    let hull_area = hull.surface_area();
     // Paper II-D: the hull of the cloud, every cleaned point rather than the decimated ones,
     // so that extremities the decimation thinned still count, widened by the samples' tangent
     // planes where the cloud has normals (the hull of samples cuts off every corner and cap
