@@ -281,6 +281,29 @@ fn normals_facing_inward_are_turned_and_normals_of_mixed_signs_replaced() {
 }
 
 #[test]
+fn a_part_sampled_more_sparsely_is_not_taken_for_outliers() {
+    // 20,000-point samples with the half beyond the median x kept at 1 point in 20 (a merged
+    // scan, one view from far away): the paper's denoising rule alone took much of that half
+    // for isolated, leaving the duck at -7.6 % and the box at -23.5 %.
+    for id in ["duck", "prim_box"] {
+        let sample = surface_sample(&common::true_mesh(id), 20_000, 8).unwrap();
+        let mut xs: Vec<f64> = sample.points().iter().map(|p| p.x).collect();
+        xs.sort_by(f64::total_cmp);
+        let median = xs[xs.len() / 2];
+        let kept: Vec<usize> = (0..sample.len())
+            .filter(|&i| sample.points()[i].x < median || i % 20 == 0)
+            .collect();
+        let cloud = sample.select(&kept);
+        let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
+        let error = analysis.object.volume / common::object(id)["volume"].as_f64().unwrap() - 1.0;
+        assert!(
+            error.abs() <= 0.05,
+            "{id}, half sampled at 1 in 20: {error:+.4}"
+        );
+    }
+}
+
+#[test]
 fn clouds_on_a_coarse_grid_are_smoothed_and_keep_the_volume() {
     // 10,000-point samples rounded to a grid of 0.7 (without normals) or 1.0 (with) of the
     // decimation radius: taken for clean, the first five lost 8–30 % of their volume, and the

@@ -4,13 +4,27 @@
 //! points with dᵢ > 3·mean(d) are isolated, and they are removed unless nearly every point is
 //! (r = n_iso / n ≥ 0.99, where "isolated" means nothing). After meshing: faces whose perimeter
 //! exceeds twice the mean are the long faces that link residual noise to the surface.
+//!
+//! The rule's mean is the whole cloud's, so a region sampled more sparsely than the rest (a
+//! merged scan, one view from farther away) is taken for isolated too. Such a region is still
+//! a surface: a point of it lies on a flat sheet with its neighbours, whose sums are like its
+//! own. Outliers are neither: a lone one's neighbours are surface points with far smaller
+//! sums, and a cluster of them scatters in space. So a point the rule isolates is kept when
+//! it is on such a sheet ([`DenoiseOptions::sheet_flatness`], [`DenoiseOptions::sheet_spread`]).
+//! On clean 20,000-point samples of dev objects with half the surface kept at 1 point in 20
+//! (scratch `density_probe`), the rule alone left the duck, mug, box and random_352 at −7.6,
+//! −21, −24 and −20 % (with normals); with the sheets kept, at −2.6, −4.7, −4.2 and −3.9 %.
+//! The bunny went from −7.3 to −9.9 %. With outliers uniform in the enlarged bounding box, as
+//! the dev set's noisy clouds have them, the dev and holdout-sized figures are unchanged, and
+//! with 5 % of them the duck goes from −13.1 to −4.1 %.
 
 use std::num::NonZero;
 
 use kiddo::SquaredEuclidean;
 use rayon::prelude::*;
 
-use crate::geometry::{PointCloud, Real, TriMesh, kd_tree};
+use super::smooth::PrincipalFrame;
+use crate::geometry::{Point, PointCloud, Real, TriMesh, kd_tree};
 
 /// Parameters of the denoising; the defaults are the paper's.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,6 +35,12 @@ pub struct DenoiseOptions {
     pub isolation_factor: Real,
     /// Isolated points are removed only while they are fewer than this fraction (default 0.99).
     pub max_isolated_ratio: Real,
+    /// An isolated point is kept when it and its neighbours lie on a sheet flatter than this
+    /// (thickness over spread, √(λ₀/λ₁); default 0.2; 0 keeps none, the paper's rule)...
+    pub sheet_flatness: Real,
+    /// ... and its sum is at most this multiple of the median of its neighbours' sums
+    /// (default 2).
+    pub sheet_spread: Real,
 }
 
 impl Default for DenoiseOptions {
@@ -29,6 +49,8 @@ impl Default for DenoiseOptions {
             neighbours: 10,
             isolation_factor: 3.0,
             max_isolated_ratio: 0.99,
+            sheet_flatness: 0.2,
+            sheet_spread: 2.0,
         }
     }
 }
@@ -42,21 +64,26 @@ pub fn denoise(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usi
     let tree = kd_tree(cloud.points());
     let with_self = k.saturating_add(1);
     // Each point's query is independent: in parallel (the order of the answers is kept).
-    let sums: Vec<Real> = cloud
-        .points()
-        .par_iter()
-        .map(|p| {
-            tree.query(&[p.x, p.y, p.z])
-                .nearest_n::<SquaredEuclidean<f64>>(with_self)
-                .execute()
-                .iter()
-                .map(|n| n.distance.sqrt())
-                .sum()
-        })
+    let nearest = |p: &Point| {
+        tree.query(&[p.x, p.y, p.z])
+            .nearest_n::<SquaredEuclidean<f64>>(with_self)
+            .execute()
+    };
+    let sums: Vec<Real> = (cloud.points().par_iter())
+        .map(|p| nearest(p).iter().map(|n| n.distance.sqrt()).sum())
         .collect();
     let mean = sums.iter().sum::<Real>() / sums.len() as Real;
+    // Asked again only of the points the rule isolates, a few.
+    let on_a_sheet = |i: usize| {
+        let around: Vec<u32> = nearest(&cloud.points()[i])
+            .iter()
+            .skip(1)
+            .map(|n| n.item)
+            .collect();
+        on_a_sheet(cloud.points(), &sums, i, &around, options)
+    };
     let keep: Vec<usize> = (0..sums.len())
-        .filter(|&i| sums[i] <= options.isolation_factor * mean)
+        .filter(|&i| sums[i] <= options.isolation_factor * mean || on_a_sheet(i))
         .collect();
     let isolated = sums.len() - keep.len();
     let ratio = isolated as Real / sums.len() as Real;
@@ -64,6 +91,29 @@ pub fn denoise(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usi
         return (cloud.clone(), 0);
     }
     (cloud.select(&keep), isolated)
+}
+
+/// Whether point `i`, whose neighbours are `nearest` and whose sum is `sums[i]`, lies on a
+/// sparsely sampled sheet of the surface (see the module's notes).
+fn on_a_sheet(
+    points: &[Point],
+    sums: &[Real],
+    i: usize,
+    nearest: &[u32],
+    options: &DenoiseOptions,
+) -> bool {
+    let mut around: Vec<Real> = nearest.iter().map(|&j| sums[j as usize]).collect();
+    if around.is_empty() {
+        return false;
+    }
+    let middle = around.len() / 2;
+    let median = *around.select_nth_unstable_by(middle, Real::total_cmp).1;
+    if sums[i] > options.sheet_spread * median {
+        return false;
+    }
+    let mut sheet: Vec<Point> = nearest.iter().map(|&j| points[j as usize]).collect();
+    sheet.push(points[i]);
+    PrincipalFrame::of(&sheet).flatness() < options.sheet_flatness
 }
 
 /// The vertices of `mesh` all of whose faces are long (perimeter over twice the mean): points
@@ -107,6 +157,33 @@ mod tests {
         assert_eq!(removed, 2);
         assert_eq!(clean.len(), 400);
         assert!(clean.points().iter().all(|p| p.z == 0.0));
+    }
+
+    #[test]
+    fn a_sparser_part_of_the_surface_is_kept() {
+        // A plane sampled at spacing 1 on one side and 4 on the other: the rule alone takes
+        // the sparse side for isolated (its sums are 4 times the dense side's).
+        let mut points: Vec<Point> = (0..400)
+            .map(|i| Point::new((i % 20) as Real, (i / 20) as Real, 0.0))
+            .collect();
+        let sparse: Vec<Point> = (0..25)
+            .map(|i| Point::new(24.0 + 4.0 * (i % 5) as Real, 4.0 * (i / 5) as Real, 0.0))
+            .collect();
+        points.extend(&sparse);
+        points.push(Point::new(100.0, 100.0, 100.0));
+        points.push(Point::new(30.0, 8.0, 40.0));
+        let cloud = PointCloud::new(points, None).unwrap();
+        let paper = DenoiseOptions {
+            sheet_flatness: 0.0,
+            ..DenoiseOptions::default()
+        };
+        assert!(
+            denoise(&cloud, &paper).1 > 2,
+            "the rule alone removes the sparse side"
+        );
+        let (clean, removed) = denoise(&cloud, &DenoiseOptions::default());
+        assert_eq!(removed, 2, "the two outliers only");
+        assert!(sparse.iter().all(|p| clean.points().contains(p)));
     }
 
     #[test]

@@ -128,7 +128,7 @@ impl PrincipalFrame {
     }
 
     /// The neighbourhood's thickness over its spread, √(λ₀/λ₁).
-    fn flatness(&self) -> Real {
+    pub(super) fn flatness(&self) -> Real {
         let [l0, l1, _] = self.scatter;
         if l1 > 0.0 {
             (l0.max(0.0) / l1).sqrt()
