@@ -26,7 +26,8 @@ use rayon::prelude::*;
 use super::smooth::PrincipalFrame;
 use crate::geometry::{Point, PointCloud, Real, TriMesh, kd_tree};
 
-/// Parameters of the denoising; the defaults are the paper's.
+/// Parameters of the denoising; the defaults are the paper's, but for the sheets kept (see the
+/// module's notes).
 #[derive(Debug, Clone, PartialEq)]
 pub struct DenoiseOptions {
     /// Neighbours whose distances are summed (default 10).
