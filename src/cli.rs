@@ -12,7 +12,7 @@ use clap::{Parser, Subcommand};
 use serde_json::{Value, json};
 
 use crate::descriptor::DescriptorOptions;
-use crate::geometry::PointCloud;
+use crate::geometry::{DISCARDED_NORMALS, PointCloud};
 use crate::grasp::{GraspOptions, HandKind};
 use crate::io::{CloudFormat, MeshFormat, read_cloud_file, write_mesh};
 use crate::planner::{Analysis, AnalyzeOptions, Cancel, PlanOptions, analyze, plan};
@@ -227,9 +227,6 @@ fn run_grasp(args: GraspArgs) -> Result<Value, String> {
 /// Tells on stderr that `file`'s normals were given but are not used.
 fn warn_of_discarded_normals(cloud: &PointCloud, file: &Path) {
     if cloud.discarded_normals() {
-        eprintln!(
-            "warning: {}: the normals are ignored: over 10 % of them are NaN or zero",
-            file.display()
-        );
+        eprintln!("warning: {}: {DISCARDED_NORMALS}", file.display());
     }
 }

@@ -23,7 +23,7 @@ use std::num::NonZero;
 use kiddo::SquaredEuclidean;
 use rayon::prelude::*;
 
-use super::smooth::PrincipalFrame;
+use super::smooth::{PrincipalFrame, median};
 use crate::geometry::{Point, PointCloud, Real, TriMesh, kd_tree};
 
 /// Parameters of the denoising; the defaults are the paper's, but for the sheets kept (see the
@@ -75,7 +75,7 @@ pub fn denoise(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usi
         .collect();
     let mean = sums.iter().sum::<Real>() / sums.len() as Real;
     // Asked again only of the points the rule isolates, a few.
-    let on_a_sheet = |i: usize| {
+    let sparse_sheet = |i: usize| {
         let around: Vec<u32> = nearest(&cloud.points()[i])
             .iter()
             .skip(1)
@@ -84,7 +84,7 @@ pub fn denoise(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usi
         on_a_sheet(cloud.points(), &sums, i, &around, options)
     };
     let keep: Vec<usize> = (0..sums.len())
-        .filter(|&i| sums[i] <= options.isolation_factor * mean || on_a_sheet(i))
+        .filter(|&i| sums[i] <= options.isolation_factor * mean || sparse_sheet(i))
         .collect();
     let isolated = sums.len() - keep.len();
     let ratio = isolated as Real / sums.len() as Real;
@@ -103,13 +103,8 @@ fn on_a_sheet(
     nearest: &[u32],
     options: &DenoiseOptions,
 ) -> bool {
-    let mut around: Vec<Real> = nearest.iter().map(|&j| sums[j as usize]).collect();
-    if around.is_empty() {
-        return false;
-    }
-    let middle = around.len() / 2;
-    let median = *around.select_nth_unstable_by(middle, Real::total_cmp).1;
-    if sums[i] > options.sheet_spread * median {
+    let around: Vec<Real> = nearest.iter().map(|&j| sums[j as usize]).collect();
+    if around.is_empty() || sums[i] > options.sheet_spread * median(&around) {
         return false;
     }
     let mut sheet: Vec<Point> = nearest.iter().map(|&j| points[j as usize]).collect();

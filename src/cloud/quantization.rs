@@ -21,6 +21,7 @@
 //! normals, which rounding leaves alone, carry the clean path further.
 
 use super::decimate::radius;
+use super::smooth::median;
 use super::{DecimateOptions, SmoothOptions};
 use crate::geometry::{PointCloud, Real};
 
@@ -41,12 +42,11 @@ pub fn grid_step(cloud: &PointCloud) -> Real {
             let mut values: Vec<Real> = points.iter().map(|p| p[axis]).collect();
             values.sort_unstable_by(Real::total_cmp);
             values.dedup();
-            let mut gaps: Vec<Real> = values.windows(2).map(|w| w[1] - w[0]).collect();
-            if gaps.is_empty() || 2 * values.len() > points.len() {
-                return 0.0;
+            let gaps: Vec<Real> = values.windows(2).map(|w| w[1] - w[0]).collect();
+            match gaps.is_empty() || 2 * values.len() > points.len() {
+                true => 0.0,
+                false => median(&gaps),
             }
-            let middle = gaps.len() / 2;
-            *gaps.select_nth_unstable_by(middle, Real::total_cmp).1
         })
         .fold(0.0, Real::max)
 }

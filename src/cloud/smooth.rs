@@ -239,7 +239,7 @@ fn on_own_sheets(
 }
 
 /// The median of `values` (not empty).
-fn median(values: &[Real]) -> Real {
+pub(super) fn median(values: &[Real]) -> Real {
     let mut values = values.to_vec();
     let middle = values.len() / 2;
     *values.select_nth_unstable_by(middle, Real::total_cmp).1

@@ -19,7 +19,7 @@ pub use delaunay3::{Delaunay3, DelaunayError, NO_TET, Tet};
 pub use kd_tree::kd_tree;
 pub use mass_properties::{MassProperties, principal_axes};
 pub use normal_hull::{NormalHullOptions, normal_hull};
-pub use point_cloud::{CloudError, PointCloud, bounding_box};
+pub use point_cloud::{CloudError, DISCARDED_NORMALS, PointCloud, bounding_box};
 pub use surface_rays::{Crossing, SurfaceError, SurfaceRays};
 pub use surface_sample::surface_sample;
 pub use tri_mesh::{MeshTopology, TriMesh};

@@ -17,6 +17,10 @@ pub enum CloudError {
 /// all the normals (see [`PointCloud::new`]).
 pub const MAX_UNUSABLE_NORMALS: Real = 0.1;
 
+/// What to tell the user of a cloud whose normals were discarded (see
+/// [`PointCloud::discarded_normals`]).
+pub const DISCARDED_NORMALS: &str = "the normals are ignored: over 10 % of them are NaN or zero";
+
 /// A cloud of finite points in metres, in the sensor's (or world) frame.
 ///
 /// Built once at the edge by [`PointCloud::new`]; inner stages can rely on every coordinate
@@ -148,19 +152,17 @@ impl PointCloud {
     }
 
     /// The same cloud with every normal turned around.
-    pub fn with_normals_flipped(&self) -> Self {
-        Self {
-            normals: (self.normals.as_ref()).map(|n| n.iter().map(|n| -n).collect()),
-            ..self.clone()
+    pub fn with_normals_flipped(mut self) -> Self {
+        for n in self.normals.iter_mut().flatten() {
+            *n = -*n;
         }
+        self
     }
 
     /// The same cloud without its normals.
-    pub fn without_normals(&self) -> Self {
-        Self {
-            normals: None,
-            ..self.clone()
-        }
+    pub fn without_normals(mut self) -> Self {
+        self.normals = None;
+        self
     }
 
     /// The diagonal of the axis-aligned bounding box, metres.

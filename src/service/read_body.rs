@@ -1,6 +1,6 @@
 //! The first step of every planning job: the request's bytes as a cloud.
 
-use crate::geometry::PointCloud;
+use crate::geometry::{DISCARDED_NORMALS, PointCloud};
 use crate::io::{CloudFormat, read_cloud};
 
 use super::ServiceError;
@@ -11,7 +11,7 @@ pub fn read_body(body: bytes::Bytes, format: CloudFormat) -> Result<PointCloud, 
         .in_scope(|| read_cloud(&body, format))?;
     drop(body);
     if cloud.discarded_normals() {
-        tracing::warn!("the cloud's normals are ignored: over 10 % of them are NaN or zero");
+        tracing::warn!("{DISCARDED_NORMALS}");
     }
     Ok(cloud)
 }
