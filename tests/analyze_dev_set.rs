@@ -222,6 +222,34 @@ fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
 }
 
 #[test]
+fn dense_noisy_clouds_of_thin_walls_keep_the_volume_within_six_percent() {
+    // The holdout's noisy clouds have 10,000 points: smoothed on all of them, the 2,000
+    // samples' walls come out as thin as they are. Three fresh copies of each of the three
+    // thin-walled objects (walls and bars 3 to 6 noise deviations thick), here within 4.8 %.
+    // Smoothed among the samples, as the dev set's 2,000-point clouds are, about half of such
+    // copies were outside 6 %, here 7 of 9: carrier -11.2 / -8.0 / -8.1 %, servo horn
+    // +14.9 / +8.1 / +12.0 %, shape sorter +3.0 / +6.3 / +5.3 %.
+    let mut outside = Vec::new();
+    for id in ["diff_carrier", "servo_horn", "shape_sorter"] {
+        let object = common::object(id);
+        let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
+        let mesh = common::true_mesh(id);
+        for copy in 0..3 {
+            let full = surface_sample(&mesh, 10_000, 60 + copy).unwrap();
+            let cloud = common::noisy_copy(&full, diagonal, 70 + copy);
+            let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
+            let row = Row::new(id, &analysis, object);
+            eprintln!("{id}/{copy}: volume {:+.4}", row.volume);
+            assert!(row.closed, "{id}/{copy}");
+            if !(row.confidence >= 0.90 && row.volume.abs() <= 0.06) {
+                outside.push(format!("{id}/{copy} {:+.3}", row.volume));
+            }
+        }
+    }
+    assert!(outside.is_empty(), "{outside:?}");
+}
+
+#[test]
 fn sparse_clouds_give_closed_meshes_within_ten_percent() {
     let rows = table("sparse");
     let outside: Vec<&str> = rows

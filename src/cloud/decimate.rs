@@ -42,13 +42,27 @@ pub fn decimate(
     noise_free: bool,
     options: &DecimateOptions,
 ) -> PointCloud {
+    let kept = decimation(cloud, hull_area, noise_free, options);
+    match kept.len() == cloud.len() {
+        true => cloud.clone(),
+        false => cloud.select(&kept),
+    }
+}
+
+/// The points [`decimate`] keeps, by their indices in `cloud`, ascending.
+pub fn decimation(
+    cloud: &PointCloud,
+    hull_area: Real,
+    noise_free: bool,
+    options: &DecimateOptions,
+) -> Vec<usize> {
     let n = options.target as Real;
     let (low, high) = (
         (n * (1.0 - options.tolerance)).ceil() as usize,
         (n * (1.0 + options.tolerance)).floor() as usize,
     );
     if cloud.len() <= high || options.target == 0 {
-        return cloud.clone();
+        return (0..cloud.len()).collect();
     }
     let tree = kd_tree(cloud.points());
     let mut rad = radius(hull_area, options);
@@ -66,7 +80,7 @@ pub fn decimate(
     for _ in 0..24 {
         let kept = filter(cloud, &tree, rad, &mut facing);
         if (low..=high).contains(&kept.len()) {
-            return cloud.select(&kept);
+            return kept;
         }
         if best.is_empty()
             || kept.len().abs_diff(options.target) < best.len().abs_diff(options.target)
@@ -84,7 +98,7 @@ pub fn decimate(
             _ => rad * (kept.len().max(1) as Real / n).sqrt(),
         };
     }
-    cloud.select(&best)
+    best
 }
 
 /// The radius of eq. (1), rad = sqrt(area(hull) / (k n)), that the decimation starts from.

@@ -5,7 +5,7 @@
 //! wall, and a surface fitted to the whole neighbourhood runs down the wall's middle, so the
 //! smoothing folded both faces onto it: the noisy dev mug lost 26 % of its volume and the
 //! shape sorter's hollow box filled in (+313 %). Two parallel layers fit such a neighbourhood
-//! far better than one, and [`wall_faces`] finds the points where they do.
+//! far better than one, and [`wall_faces_at`] finds the points where they do.
 //!
 //! The fit, for each point: the heights of its neighbours above their principal plane split
 //! into two clusters (1-D two-means); then, alternately, the normal refitted to the scatter
@@ -74,23 +74,41 @@ pub(super) struct WallFace {
 
 /// For each of `points` (indexed by `tree`), its face when it lies on a wall thinner than its
 /// neighbourhood (see the module's notes), else `None`.
-pub(super) fn wall_faces(
+#[cfg(test)]
+fn wall_faces(
     points: &[Point],
     tree: &ImmutableKdTree<f64, 3>,
     options: &WallOptions,
 ) -> Vec<Option<WallFace>> {
-    // One query serves both: the fit's candidates are the nearest of the region.
-    let k = NonZero::new(
-        (options.neighbours * 3 / 2)
-            .max(options.region)
-            .min(points.len()),
-    );
-    let Some(k) = k else {
-        return Vec::new();
+    let every: Vec<usize> = (0..points.len()).collect();
+    wall_faces_at(points, tree, &every, options)
+}
+
+/// Sampled regions average over at least this many fits.
+const MIN_SAMPLED_REGION: usize = 8;
+
+/// [`wall_faces`] for the points `at` only (indices into `points`), each fitted to its
+/// neighbours among all `points`. The separations are averaged over the fits of the nearest
+/// points `at`, as many as cover the area of [`WallOptions::region`] of `points`.
+pub(super) fn wall_faces_at(
+    points: &[Point],
+    tree: &ImmutableKdTree<f64, 3>,
+    at: &[usize],
+    options: &WallOptions,
+) -> Vec<Option<WallFace>> {
+    let every = at.len() == points.len();
+    let candidates = options.neighbours * 3 / 2;
+    // For every point, one query serves both: the fit's candidates are the nearest of the
+    // region.
+    let k = match every {
+        true => candidates.max(options.region),
+        false => candidates,
     };
-    let (regions, fits): (Vec<Vec<u32>>, Vec<Option<TwoLayers>>) = (0..points.len())
-        .into_par_iter()
-        .map(|i| {
+    let Some(k) = NonZero::new(k.min(points.len())) else {
+        return vec![None; at.len()];
+    };
+    let (regions, fits): (Vec<Vec<u32>>, Vec<Option<TwoLayers>>) = (at.par_iter())
+        .map(|&i| {
             let p = points[i];
             let mut region: Vec<u32> = (tree.query(&[p.x, p.y, p.z]))
                 .nearest_n::<SquaredEuclidean<f64>>(k)
@@ -98,7 +116,7 @@ pub(super) fn wall_faces(
                 .iter()
                 .map(|n| n.item)
                 .collect();
-            let candidates = &region[..(options.neighbours * 3 / 2).min(region.len())];
+            let candidates = &region[..candidates.min(region.len())];
             let candidates: Vec<Point> = candidates.iter().map(|&j| points[j as usize]).collect();
             let normal = PrincipalFrame::of(&candidates).axes[0];
             let mut along_plane: Vec<(Real, usize)> = (candidates.iter().enumerate())
@@ -122,6 +140,10 @@ pub(super) fn wall_faces(
             (region, fit)
         })
         .unzip();
+    let regions = match every {
+        true => regions,
+        false => sampled_regions(points, at, options.region),
+    };
     (regions.par_iter().zip(&fits))
         .map(|(region, fit)| {
             let fit = fit.as_ref()?;
@@ -134,6 +156,27 @@ pub(super) fn wall_faces(
                 on_face: fit.on_layer,
                 outward: fit.outward,
             })
+        })
+        .collect()
+}
+
+/// For each point `at`, the nearest points `at` (indices into `at`) that cover the area of
+/// `region` of all `points`.
+fn sampled_regions(points: &[Point], at: &[usize], region: usize) -> Vec<Vec<u32>> {
+    let sampled: Vec<Point> = at.iter().map(|&i| points[i]).collect();
+    let tree = crate::geometry::kd_tree(&sampled);
+    let size = (region * at.len()).div_ceil(points.len().max(1));
+    let Some(size) = NonZero::new(size.max(MIN_SAMPLED_REGION).min(at.len())) else {
+        return vec![Vec::new(); at.len()];
+    };
+    (sampled.par_iter())
+        .map(|p| {
+            (tree.query(&[p.x, p.y, p.z]))
+                .nearest_n::<SquaredEuclidean<f64>>(size)
+                .execute()
+                .iter()
+                .map(|n| n.item)
+                .collect()
         })
         .collect()
 }

@@ -25,7 +25,11 @@
 //! scatters a point's own face off its plane too, so a noisy cloud gets none of these; there
 //! the smoothing finds the faces of thin walls ([`super::layers`]), and a point it put on one
 //! takes that face's normal for its axis, votes (four times over) that it faces away from the
-//! other face, and is not linked to a point on the other face.
+//! other face, and is not linked to a point on the other face. A noisy cloud smoothed on a
+//! denser cloud than its samples ([`Faces::SmoothedDensely`]) gets both: its samples lie on
+//! their faces but for a fraction of the noise, so that their tangent planes tell faces apart
+//! as in a clean cloud, once another face lies further off a point's plane than the noise
+//! could put it; and the faces the smoothing found count as above.
 //!
 //! On the rim of a wall thinner than the sampling, a point's neighbours lie on both faces, and
 //! their plane gives it the wall's normal, where its own normal points along the wall, away
@@ -82,6 +86,9 @@ const RIM_MIDDLE: Real = 0.25;
 /// heights a quarter of the span above it and two below, found a third of the frame's rims
 /// and few of the servo horn's: its walls are as thick as the sampling.)
 const RIM_MIN_OFFSET: Real = 0.3;
+/// In a cloud smoothed densely, a neighbour on another face lies more than this many noise
+/// deviations off a point's tangent plane.
+const DENSE_WALL_OFFSET: Real = 2.0;
 /// A point's side of a thin wall outweighs the first mesh's vote at it this many times over:
 /// the first mesh is wrong just where the walls are thinner than the sampling.
 const WALL_WEIGHT: Real = 4.0;
@@ -95,6 +102,23 @@ pub enum Faces<'a> {
     /// A smoothed noisy cloud: the outward normal of the face each point was found on, where
     /// the smoothing found one ([`super::Smoothed::walls`]).
     Smoothed(&'a [Option<Vector>]),
+    /// The samples of a noisy cloud smoothed on the denser cloud they were decimated from
+    /// ([`super::smooth_at`]): they lie on their faces as a clean cloud's points do, but for
+    /// a residual `noise` (the cloud's own deviation, an upper bound), and the smoothing's
+    /// fits give their `axes`. Another face is told from that noise by lying more than
+    /// [`DENSE_WALL_OFFSET`] times `noise` off a point's plane.
+    SmoothedDensely {
+        walls: &'a [Option<Vector>],
+        axes: &'a [Vector],
+        noise: Real,
+    },
+}
+
+impl Faces<'_> {
+    /// Whether the points lie on their faces (so that their tangent planes tell faces apart).
+    fn on_faces(&self) -> bool {
+        matches!(self, Faces::TangentPlanes | Faces::SmoothedDensely { .. })
+    }
 }
 
 /// Normals of `cloud` oriented outward by `mesh`, a closed mesh of the same points whose
@@ -145,15 +169,20 @@ impl<'a> PointAxes<'a> {
             })
             .collect();
         let given = |i: usize| smoothed_face(faces, i);
-        // A face the smoothing found gives the point's axis; else its neighbours' plane does.
-        let axes: Vec<Vector> = (nearest.iter().enumerate())
-            .map(|(i, around)| {
-                given(i).unwrap_or_else(|| {
-                    let neighbours: Vec<_> = around.iter().map(|&j| points[j as usize]).collect();
-                    PrincipalFrame::of(&neighbours).axes[0]
+        // The smoothing's fits give the points' axes, or a face it found does; else their
+        // neighbours' plane.
+        let axes: Vec<Vector> = match faces {
+            Faces::SmoothedDensely { axes, .. } => axes.to_vec(),
+            _ => (nearest.iter().enumerate())
+                .map(|(i, around)| {
+                    given(i).unwrap_or_else(|| {
+                        let neighbours: Vec<_> =
+                            around.iter().map(|&j| points[j as usize]).collect();
+                        PrincipalFrame::of(&neighbours).axes[0]
+                    })
                 })
-            })
-            .collect();
+                .collect(),
+        };
         let mut links: Vec<Vec<u32>> = nearest
             .iter()
             .enumerate()
@@ -171,15 +200,20 @@ impl<'a> PointAxes<'a> {
             }
         }
         let rim: Vec<Option<Vector>> = (0..points.len())
-            .map(|i| match faces {
-                Faces::TangentPlanes => rim_normal(i, &nearest[i], points, axes[i]),
-                Faces::Smoothed(_) => None,
+            .map(|i| match faces.on_faces() {
+                true => rim_normal(i, &nearest[i], points, axes[i]),
+                false => None,
             })
             .collect();
+        let min_offset = match faces {
+            Faces::SmoothedDensely { noise, .. } => DENSE_WALL_OFFSET * noise,
+            _ => 0.0,
+        };
         let wall: Vec<Option<Real>> = (0..points.len())
-            .map(|i| match faces {
-                Faces::TangentPlanes => wall_side(i, &nearest[i], points, &axes),
-                Faces::Smoothed(_) => given(i).map(|outward| outward.dot(&axes[i]).signum()),
+            .map(|i| match given(i) {
+                Some(outward) => Some(outward.dot(&axes[i]).signum()),
+                None if faces.on_faces() => wall_side(i, &nearest[i], points, &axes, min_offset),
+                None => None,
             })
             .collect();
         Self {
@@ -243,12 +277,9 @@ impl<'a> PointAxes<'a> {
                 for &j in &links[to] {
                     let j = j as usize;
                     let parallel = axes[to].dot(&axes[j]).abs();
-                    let to_other_face = match faces {
-                        Faces::TangentPlanes => across(points, axes, to, j),
-                        Faces::Smoothed(_) => given(to)
-                            .zip(given(j))
-                            .is_some_and(|(a, b)| a.dot(&b) < 0.0),
-                    };
+                    let to_other_face = (given(to).zip(given(j)))
+                        .is_some_and(|(a, b)| a.dot(&b) < 0.0)
+                        || (faces.on_faces() && across(points, axes, to, j));
                     let followed = parallel >= MIN_PARALLEL && !to_other_face;
                     if patch_of[j] == usize::MAX && followed {
                         heap.push(Link::new(to, j, parallel));
@@ -268,7 +299,7 @@ impl<'a> PointAxes<'a> {
                 },
             };
         }
-        if let Faces::TangentPlanes = faces {
+        if faces.on_faces() {
             turn_by_neighbours(&mut normals, nearest, points, axes, &evidence);
             for (normal, rim) in normals.iter_mut().zip(rim) {
                 if let Some(rim) = rim {
@@ -283,7 +314,9 @@ impl<'a> PointAxes<'a> {
 /// The outward normal of the face that the smoothing put point `i` on, if any.
 fn smoothed_face(faces: Faces, i: usize) -> Option<Vector> {
     match faces {
-        Faces::Smoothed(walls) => walls.get(i).copied().flatten(),
+        Faces::Smoothed(walls) | Faces::SmoothedDensely { walls, .. } => {
+            walls.get(i).copied().flatten()
+        }
         Faces::TangentPlanes => None,
     }
 }
@@ -357,10 +390,16 @@ fn rim_normal(i: usize, neighbours: &[u32], points: &[Point], axis: Vector) -> O
 /// [`WALL_PARALLEL`]). A curved surface puts its own neighbours off the tangent plane by
 /// about half the angle its axes turn over the distance, so they are not taken for a face;
 /// a sharp edge turns its axes too far.
-fn wall_side(i: usize, neighbours: &[u32], points: &[Point], axes: &[Vector]) -> Option<Real> {
+fn wall_side(
+    i: usize,
+    neighbours: &[u32],
+    points: &[Point],
+    axes: &[Vector],
+    min_offset: Real,
+) -> Option<Real> {
     let (mut behind, mut in_front) = (0, 0);
     for &j in neighbours {
-        match other_face(points, axes, i, j as usize) {
+        match other_face(points, axes, i, j as usize, min_offset) {
             Some(true) => behind += 1,
             Some(false) => in_front += 1,
             None => {}
@@ -375,12 +414,18 @@ fn wall_side(i: usize, neighbours: &[u32], points: &[Point], axes: &[Vector]) ->
 
 /// Whether point `j` is on another face than point `i`, parallel to it: `Some(true)` behind
 /// `i` along its axis, `Some(false)` in front (see [`wall_side`]).
-fn other_face(points: &[Point], axes: &[Vector], i: usize, j: usize) -> Option<bool> {
+fn other_face(
+    points: &[Point],
+    axes: &[Vector],
+    i: usize,
+    j: usize,
+    min_offset: Real,
+) -> Option<bool> {
     let link = points[j] - points[i];
     let offset = link.dot(&axes[i]);
     let parallel = axes[j].dot(&axes[i]).abs();
-    (offset.abs() > WALL_OFF_PLANE * link.norm() && parallel > WALL_PARALLEL)
-        .then_some(offset < 0.0)
+    let off_plane = offset.abs() > (WALL_OFF_PLANE * link.norm()).max(min_offset);
+    (off_plane && parallel > WALL_PARALLEL).then_some(offset < 0.0)
 }
 
 /// A candidate tree edge, the most parallel first.

@@ -9,6 +9,13 @@
 //! one they are not. Without normals, a wall thinner than the sampling puts its other face
 //! among a point's neighbours too, but as a second sheet, which noise does not make: there the
 //! point's own sheet is measured (see [`noise_probe`]).
+//!
+//! A cloud much denser than the 2,000 samples it is decimated to (the holdout's 10,000 noisy
+//! points) has its samples smoothed on all its points ([`smooth_at`]): their neighbours then
+//! lie closer, and a wall or a bar three to six noise deviations thick is no longer narrower
+//! than them. Smoothed among the samples, such walls came out 5–15 % too thick or too thin on
+//! most noisy copies of the dev set's three thin-walled objects; on all the points, within 5 %
+//! on nearly all (see `REORIENTATIONS` in `planner::analyze`).
 
 use std::num::NonZero;
 
@@ -18,7 +25,7 @@ use rayon::prelude::*;
 
 use crate::geometry::{Point, PointCloud, Real, Vector, kd_tree};
 
-use super::layers::{WallOptions, two_means, wall_faces};
+use super::layers::{WallOptions, two_means, wall_faces_at};
 
 /// Parameters of the smoothing.
 #[derive(Debug, Clone, PartialEq)]
@@ -46,6 +53,9 @@ pub struct SmoothOptions {
     pub max_clean_grid: Real,
     /// ... and a cloud with normals, on a grid coarser than this (default 0.65).
     pub max_clean_grid_with_normals: Real,
+    /// A noisy cloud with this many times the points it is decimated to is smoothed on all
+    /// of them ([`smooth_at`]), and its samples oriented as if clean (default 3).
+    pub min_density_gain: Real,
 }
 
 impl Default for SmoothOptions {
@@ -57,6 +67,7 @@ impl Default for SmoothOptions {
             walls: WallOptions::default(),
             max_clean_grid: 0.25,
             max_clean_grid_with_normals: 0.65,
+            min_density_gain: 3.0,
         }
     }
 }
@@ -323,13 +334,23 @@ pub fn is_noisy(cloud: &PointCloud, options: &SmoothOptions) -> bool {
 pub struct Smoothed {
     pub cloud: PointCloud,
     pub walls: Vec<Option<Vector>>,
+    /// Each point's fitted normal, of either sign: its wall face's, else its quadric's plane's
+    /// (empty when not smoothed).
+    pub axes: Vec<Vector>,
+    /// The noise's deviation, estimated from how far the points moved (0 when not smoothed).
+    pub noise: Real,
 }
 
 impl Smoothed {
     /// `cloud` as it is, with no wall found.
     pub fn unchanged(cloud: PointCloud) -> Self {
         let walls = vec![None; cloud.len()];
-        Self { cloud, walls }
+        Self {
+            cloud,
+            walls,
+            axes: Vec::new(),
+            noise: 0.0,
+        }
     }
 }
 
@@ -337,33 +358,64 @@ impl Smoothed {
 /// [`SmoothOptions::fit_neighbours`] points), for a cloud found [`is_noisy`]; in a cloud
 /// without normals, a point on one face of a thin wall is projected onto that face instead.
 pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> Smoothed {
-    let unchanged = || Smoothed::unchanged(cloud.clone());
+    let every: Vec<usize> = (0..cloud.len()).collect();
+    smooth_at(cloud, &every, options)
+}
+
+/// The points `at` of `cloud` (indices) smoothed as by [`smooth`], but each fitted to its
+/// neighbours among all of `cloud`'s points: the samples of a decimated noisy cloud smoothed
+/// on the denser cloud they were drawn from.
+pub fn smooth_at(cloud: &PointCloud, at: &[usize], options: &SmoothOptions) -> Smoothed {
+    let unchanged = || Smoothed::unchanged(cloud.select(at));
     let Some(fit) = NonZero::new(options.fit_neighbours.min(cloud.len())) else {
         return unchanged();
     };
+    let axis = NonZero::new((AXIS_NEIGHBOURS * fit.get()).min(cloud.len())).unwrap_or(fit);
     let points = cloud.points();
     let tree = kd_tree(points);
     // With normals, a point's neighbourhood holds its own face only (see `neighbourhood`).
     let faces = match cloud.normals() {
-        Some(_) => vec![None; points.len()],
-        None => wall_faces(points, &tree, &options.walls),
+        Some(_) => vec![None; at.len()],
+        None => wall_faces_at(points, &tree, at, &options.walls),
     };
-    let projected = (0..points.len())
-        .into_par_iter()
-        .map(|i| match &faces[i] {
-            Some(face) => face.on_face,
-            None => project_on_quadric(&points[i], &neighbourhood(cloud, i, &tree, fit)),
+    let (projected, axes): (Vec<Point>, Vec<Vector>) = (at.par_iter().zip(&faces))
+        .map(|(&i, face)| match face {
+            Some(face) => (face.on_face, face.outward),
+            None => {
+                let around = neighbourhood(cloud, i, &tree, axis);
+                let fitted = &around[..fit.get().min(around.len())];
+                let axis = PrincipalFrame::of(&around).axes[0];
+                (project_on_quadric(&points[i], fitted), axis)
+            }
         })
+        .unzip();
+    // A point moves along its normal by the noise there: |N(0, σ²)|, whose median is 0.674 σ.
+    let moved: Vec<Real> = (at.iter().zip(&projected))
+        .map(|(&i, q)| (q - points[i]).norm())
         .collect();
-    let normals = cloud.normals().map(<[Vector]>::to_vec);
+    let noise = match moved.is_empty() {
+        true => 0.0,
+        false => median(&moved) / HALF_NORMAL_MEDIAN,
+    };
+    let normals = (cloud.normals()).map(|normals| at.iter().map(|&i| normals[i]).collect());
     match PointCloud::new(projected, normals) {
         Ok(smoothed) => Smoothed {
             cloud: smoothed,
             walls: faces.into_iter().map(|f| f.map(|f| f.outward)).collect(),
+            axes,
+            noise,
         },
         Err(_) => unchanged(),
     }
 }
+
+/// A point's axis is the normal of the plane of this many times the quadric's neighbours: on
+/// a noisy sphere of 10,000 points, 1,801 of 2,000 samples' axes within 18° of the normal
+/// from the quadric's 16, 1,987 from 24 and 2,000 from 32.
+const AXIS_NEIGHBOURS: usize = 2;
+
+/// The median of |x| for x ~ N(0, 1).
+const HALF_NORMAL_MEDIAN: Real = 0.6745;
 
 #[cfg(test)]
 mod tests {
@@ -411,6 +463,29 @@ mod tests {
             spread < 0.6 * sigma,
             "radius spread {spread} against a noise {sigma}"
         );
+    }
+
+    #[test]
+    fn samples_smoothed_on_the_denser_cloud_keep_the_radius_and_measure_the_noise() {
+        let sigma = 0.005 * 2.0 * 3.0_f64.sqrt();
+        let cloud = noisy_sphere(10_000, sigma, 8);
+        let at: Vec<usize> = (0..cloud.len()).step_by(5).collect();
+        let smoothed = smooth_at(&cloud, &at, &SmoothOptions::default());
+        assert_eq!(smoothed.cloud.len(), at.len());
+        let (mean, spread) = radii(&smoothed.cloud);
+        assert!((mean - 1.0).abs() < 0.002, "mean radius {mean}");
+        assert!(
+            spread < 0.6 * sigma,
+            "radius spread {spread} against a noise {sigma}"
+        );
+        // The points move along their normals by the noise there.
+        let noise = smoothed.noise / sigma;
+        assert!((0.8..1.1).contains(&noise), "noise {noise} σ");
+        // The axes are the sphere's normals, of either sign.
+        let along = (smoothed.cloud.points().iter().zip(&smoothed.axes))
+            .filter(|(p, a)| a.dot(&p.coords).abs() > 0.95 * p.coords.norm())
+            .count();
+        assert!(along >= 1990, "{along} of 2000 axes along the normal");
     }
 
     #[test]

@@ -5,8 +5,8 @@ use serde::Serialize;
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
     DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, Normals, PointAxes, SmoothOptions,
-    Smoothed, decimate, denoise, interpolate, is_coarsely_quantized, is_noisy, long_face_vertices,
-    outward_normals, random_reduction, smooth,
+    Smoothed, decimate, decimation, denoise, interpolate, is_coarsely_quantized, is_noisy,
+    long_face_vertices, outward_normals, random_reduction, smooth, smooth_at,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
@@ -258,7 +258,10 @@ struct Built {
 /// meshed: after the decimation (or before the sparse cloud's first mesh), at the density the
 /// mesh sees. Smoothing 10,000 points and then decimating them left meshes that lost most of
 /// their volume (a noisy 10,000-point sphere: -85 %), where the same points decimated and then
-/// smoothed give -0.2 %. The faces of thin walls that the smoothing finds guide the
+/// smoothed give -0.2 %. But a cloud with three times the points it is decimated to or more
+/// has its samples smoothed on all of them ([`smooth_at`]), so that their neighbourhoods are
+/// narrower than its thin walls, and oriented by their tangent planes too
+/// ([`Faces::SmoothedDensely`]). The faces of thin walls that the smoothing finds guide the
 /// orientation of the mesh's normals (see [`faces`]).
 fn build_mesh(
     clean: &PointCloud,
@@ -285,7 +288,7 @@ fn build_mesh(
             ..options.reconstruct.clone()
         },
     };
-    let (samples, measured) = if sparse {
+    let (samples, measured, densely) = if sparse {
         // Paper II-B2: mesh the sparse cloud, subdivide its triangles, then decimate.
         let measured = smoothed(clean, timings);
         let rough_options = ReconstructOptions {
@@ -318,25 +321,35 @@ fn build_mesh(
         let samples = timings.time("decimate", || {
             decimate(&dense, hull_area, !noisy, &options.decimate)
         });
-        (Smoothed::unchanged(samples), Some(measured.cloud))
+        (Smoothed::unchanged(samples), Some(measured.cloud), false)
     } else {
-        let decimated = timings.time("decimate", || {
-            decimate(clean, hull_area, !noisy, &options.decimate)
+        let kept = timings.time("decimate", || {
+            decimation(clean, hull_area, !noisy, &options.decimate)
         });
-        (smoothed(&decimated, timings), None)
+        // A noisy cloud much denser than its samples is smoothed on all its points.
+        let densely =
+            noisy && clean.len() as Real >= options.smooth.min_density_gain * kept.len() as Real;
+        let samples = match densely {
+            true => timings.time("denoise", || smooth_at(clean, &kept, &options.smooth)),
+            false => smoothed(&clean.select(&kept), timings),
+        };
+        (samples, None, densely)
     };
     cancel.check()?;
+    let faces = match densely {
+        true => Faces::SmoothedDensely {
+            walls: &samples.walls,
+            axes: &samples.axes,
+            noise: samples.noise,
+        },
+        false => faces(&samples, noisy),
+    };
 
     let Guided {
         mesh: mut built,
         mut guide,
         tetrahedra,
-    } = guided_mesh(
-        &samples.cloud,
-        faces(&samples, noisy),
-        &mesh_options,
-        timings,
-    )?;
+    } = guided_mesh(&samples.cloud, faces, &mesh_options, timings)?;
     let samples = samples.cloud;
     // Paper II-A: points that only long faces reach are residual noise; drop them and re-close.
     let spikes = long_face_vertices(&built.mesh);
@@ -393,6 +406,13 @@ fn faces(smoothed: &Smoothed, noisy: bool) -> Faces<'_> {
     }
 }
 
+/// Orientations again by the guided mesh, at most, of a densely smoothed noisy cloud's
+/// normals (each round about 12 ms on 2,000 samples). On noisy 10,000-point copies of the dev
+/// objects, three draws of three copies of each (ten of the three thin-walled ones): with 0,
+/// 2, 4 and 8 rounds, 19, 4, 3 and 2 of the other objects' 243 copies outside 6 %, and 1, 3,
+/// 3 and 3 of the thin ones' 90 (smoothed among the samples instead: 2 and 50).
+const REORIENTATIONS: usize = 4;
+
 /// What [`guided_mesh`] made: the mesh, its guide, and the tetrahedra it labelled.
 struct Guided {
     mesh: Reconstruction,
@@ -432,18 +452,63 @@ fn guided_mesh(
         )
     });
     let first = first?;
-    let normals = timings.time("mesh", || axes.oriented(&first.mesh, &first.vertex_source));
+    let mut normals = timings.time("mesh", || axes.oriented(&first.mesh, &first.vertex_source));
     let vertex_normals = first.mesh.vertex_normals();
     let confirmed = normals.iter().all(|n| *n != Vector::zeros())
         && (first.vertex_source.iter().zip(&vertex_normals))
             .all(|(&i, m)| normals[i as usize].dot(m) >= 0.0);
-    let mesh = match confirmed && first.confidence >= options.min_confidence {
+    let mut mesh = match confirmed && first.confidence >= options.min_confidence {
         true => first,
         false => timings.time("mesh", || tetrahedra.surface(Some(&normals), options))?,
     };
+    // A densely smoothed noisy cloud's first mesh is often wrong over whole regions (a tunnel,
+    // a web), and so are its votes there, which the orientation follows locally: the guided
+    // mesh has set most of them right, and orients the normals again, until they settle.
+    if let Faces::SmoothedDensely { .. } = faces {
+        for _ in 0..REORIENTATIONS {
+            let again = timings.time("mesh", || axes.oriented(&mesh.mesh, &mesh.vertex_source));
+            if again == normals {
+                break;
+            }
+            normals = again;
+            mesh = timings.time("mesh", || tetrahedra.surface(Some(&normals), options))?;
+        }
+    }
     Ok(Guided {
         mesh,
         guide: Some(normals),
         tetrahedra,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, Normal};
+
+    use super::*;
+    use crate::geometry::{Point, surface_sample};
+
+    #[test]
+    fn dense_noisy_plates_keep_their_volume() {
+        // 0.1 × 0.1 plates 4, 6 and 8 noise deviations thick, 10,000 noisy samples each: the
+        // 2,000 samples are smoothed on all of them and oriented by their planes. Here -1.5,
+        // -2.7 and -2.0 %; smoothed among the samples, +15.4, +3.0 and 0.0 %.
+        let sigma = 0.0005;
+        for deviations in [4.0, 6.0, 8.0] {
+            let thickness = deviations * sigma;
+            let plate = TriMesh::cuboid(Point::origin(), Point::new(0.1, 0.1, thickness));
+            let sampled = surface_sample(&plate, 10_000, 0).unwrap();
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(10);
+            let noise = Normal::new(0.0, sigma).unwrap();
+            let points = (sampled.points().iter())
+                .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
+                .collect();
+            let cloud = PointCloud::new(points, None).unwrap();
+            let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
+            let error = analysis.object.volume / (0.01 * thickness) - 1.0;
+            eprintln!("{deviations} σ: {error:+.4}");
+            assert!(error.abs() < 0.05, "{deviations} σ: {error:+.3}");
+        }
+    }
 }
