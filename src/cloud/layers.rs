@@ -84,12 +84,13 @@ fn wall_faces(
     wall_faces_at(points, tree, &every, options)
 }
 
-/// Sampled regions average over at least this many fits.
+/// The separations of a point among samples are averaged over at least this many fits.
 const MIN_SAMPLED_REGION: usize = 8;
 
-/// [`wall_faces`] for the points `at` only (indices into `points`), each fitted to its
-/// neighbours among all `points`. The separations are averaged over the fits of the nearest
-/// points `at`, as many as cover the area of [`WallOptions::region`] of `points`.
+/// For each of the points `at` (indices into `points`, indexed by `tree`), its face when it
+/// lies on a wall thinner than its neighbourhood among all `points` (see the module's notes),
+/// else `None`. When `at` is not every point, the separations are averaged over the fits of
+/// the nearest points `at`, as many as cover the area of [`WallOptions::region`] of `points`.
 pub(super) fn wall_faces_at(
     points: &[Point],
     tree: &ImmutableKdTree<f64, 3>,

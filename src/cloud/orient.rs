@@ -106,7 +106,7 @@ pub enum Faces<'a> {
     /// ([`super::smooth_at`]): they lie on their faces as a clean cloud's points do, but for
     /// a residual `noise` (the cloud's own deviation, an upper bound), and the smoothing's
     /// fits give their `axes`. Another face is told from that noise by lying more than
-    /// [`DENSE_WALL_OFFSET`] times `noise` off a point's plane.
+    /// twice `noise` off a point's plane.
     SmoothedDensely {
         walls: &'a [Option<Vector>],
         axes: &'a [Vector],

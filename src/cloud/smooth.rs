@@ -366,7 +366,10 @@ pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> Smoothed {
 /// neighbours among all of `cloud`'s points: the samples of a decimated noisy cloud smoothed
 /// on the denser cloud they were drawn from.
 pub fn smooth_at(cloud: &PointCloud, at: &[usize], options: &SmoothOptions) -> Smoothed {
-    let unchanged = || Smoothed::unchanged(cloud.select(at));
+    let unchanged = || match at.len() == cloud.len() {
+        true => Smoothed::unchanged(cloud.clone()),
+        false => Smoothed::unchanged(cloud.select(at)),
+    };
     let Some(fit) = NonZero::new(options.fit_neighbours.min(cloud.len())) else {
         return unchanged();
     };

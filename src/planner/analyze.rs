@@ -424,7 +424,8 @@ struct Guided {
 /// else a first mesh, normals estimated and oriented by it (zero where they could not be, see
 /// [`oriented_normals`](crate::cloud::oriented_normals)), and the same tetrahedra labelled
 /// again, guided by them, unless every normal was oriented and agrees with the first mesh,
-/// which is then kept; with the tetrahedra, for a re-closing.
+/// which is then kept (a densely smoothed noisy cloud's normals are then oriented again by the
+/// guided mesh, see [`REORIENTATIONS`]); with the tetrahedra, for a re-closing.
 fn guided_mesh(
     cloud: &PointCloud,
     faces: Faces,
