@@ -410,8 +410,14 @@ fn faces(smoothed: &Smoothed, noisy: bool) -> Faces<'_> {
 /// normals (each round about 12 ms on 2,000 samples). On noisy 10,000-point copies of the dev
 /// objects, three draws of three copies of each (ten of the three thin-walled ones): with 0,
 /// 2, 4 and 8 rounds, 19, 4, 3 and 2 of the other objects' 243 copies outside 6 %, and 1, 3,
-/// 3 and 3 of the thin ones' 90 (smoothed among the samples instead: 2 and 50).
+/// 3 and 3 of the thin ones' 90 (smoothed among the samples instead: 2 and 50), each round
+/// until no normal turned.
 const REORIENTATIONS: usize = 4;
+
+/// The normals have settled when at most this fraction of them turn in a round (the same
+/// copies, 4 rounds at most: 3 and 1 outside, and the noisy duck's and mug's analyses 119 and
+/// 103 ms rather than 130 and 120 ms).
+const SETTLED: Real = 0.01;
 
 /// What [`guided_mesh`] made: the mesh, its guide, and the tetrahedra it labelled.
 struct Guided {
@@ -468,7 +474,8 @@ fn guided_mesh(
     if let Faces::SmoothedDensely { .. } = faces {
         for _ in 0..REORIENTATIONS {
             let again = timings.time("mesh", || axes.oriented(&mesh.mesh, &mesh.vertex_source));
-            if again == normals {
+            let turned = again.iter().zip(&normals).filter(|(a, b)| a != b).count();
+            if turned as Real <= SETTLED * normals.len() as Real {
                 break;
             }
             normals = again;
