@@ -29,7 +29,7 @@
 //! denser cloud than its samples ([`Faces::SmoothedDensely`]) gets both: its samples lie on
 //! their faces but for a fraction of the noise, so that their tangent planes tell faces apart
 //! as in a clean cloud, once another face lies further off a point's plane than the noise
-//! could put it; and the faces the smoothing found count as above.
+//! could put it.
 //!
 //! On the rim of a wall thinner than the sampling, a point's neighbours lie on both faces, and
 //! their plane gives it the wall's normal, where its own normal points along the wall, away
@@ -107,11 +107,7 @@ pub enum Faces<'a> {
     /// a residual `noise` (the cloud's own deviation, an upper bound), and the smoothing's
     /// fits give their `axes`. Another face is told from that noise by lying more than
     /// twice `noise` off a point's plane.
-    SmoothedDensely {
-        walls: &'a [Option<Vector>],
-        axes: &'a [Vector],
-        noise: Real,
-    },
+    SmoothedDensely { axes: &'a [Vector], noise: Real },
 }
 
 impl Faces<'_> {
@@ -210,10 +206,9 @@ impl<'a> PointAxes<'a> {
             _ => 0.0,
         };
         let wall: Vec<Option<Real>> = (0..points.len())
-            .map(|i| match given(i) {
-                Some(outward) => Some(outward.dot(&axes[i]).signum()),
-                None if faces.on_faces() => wall_side(i, &nearest[i], points, &axes, min_offset),
-                None => None,
+            .map(|i| match faces.on_faces() {
+                true => wall_side(i, &nearest[i], points, &axes, min_offset),
+                false => given(i).map(|outward| outward.dot(&axes[i]).signum()),
             })
             .collect();
         Self {
@@ -277,9 +272,12 @@ impl<'a> PointAxes<'a> {
                 for &j in &links[to] {
                     let j = j as usize;
                     let parallel = axes[to].dot(&axes[j]).abs();
-                    let to_other_face = (given(to).zip(given(j)))
-                        .is_some_and(|(a, b)| a.dot(&b) < 0.0)
-                        || (faces.on_faces() && across(points, axes, to, j));
+                    let to_other_face = match faces.on_faces() {
+                        true => across(points, axes, to, j),
+                        false => given(to)
+                            .zip(given(j))
+                            .is_some_and(|(a, b)| a.dot(&b) < 0.0),
+                    };
                     let followed = parallel >= MIN_PARALLEL && !to_other_face;
                     if patch_of[j] == usize::MAX && followed {
                         heap.push(Link::new(to, j, parallel));
@@ -314,10 +312,8 @@ impl<'a> PointAxes<'a> {
 /// The outward normal of the face that the smoothing put point `i` on, if any.
 fn smoothed_face(faces: Faces, i: usize) -> Option<Vector> {
     match faces {
-        Faces::Smoothed(walls) | Faces::SmoothedDensely { walls, .. } => {
-            walls.get(i).copied().flatten()
-        }
-        Faces::TangentPlanes => None,
+        Faces::Smoothed(walls) => walls.get(i).copied().flatten(),
+        Faces::TangentPlanes | Faces::SmoothedDensely { .. } => None,
     }
 }
 

@@ -338,7 +338,6 @@ fn build_mesh(
     cancel.check()?;
     let faces = match densely {
         true => Faces::SmoothedDensely {
-            walls: &samples.walls,
             axes: &samples.axes,
             noise: samples.noise,
         },
@@ -409,14 +408,13 @@ fn faces(smoothed: &Smoothed, noisy: bool) -> Faces<'_> {
 /// Orientations again by the guided mesh, at most, of a densely smoothed noisy cloud's
 /// normals (each round about 12 ms on 2,000 samples). On noisy 10,000-point copies of the dev
 /// objects, three draws of three copies of each (ten of the three thin-walled ones): with 0,
-/// 2, 4 and 8 rounds, 19, 4, 3 and 2 of the other objects' 243 copies outside 6 %, and 1, 3,
-/// 3 and 3 of the thin ones' 90 (smoothed among the samples instead: 2 and 50), each round
-/// until no normal turned.
+/// 2, 4 and 8 rounds, 17, 4, 3 and 2 of the other objects' 243 copies outside 6 %, and 1, 2,
+/// 2 and 2 of the thin ones' 90 (smoothed among the samples instead: 2 and 50).
 const REORIENTATIONS: usize = 4;
 
 /// The normals have settled when at most this fraction of them turn in a round (the same
-/// copies, 4 rounds at most: 3 and 1 outside, and the noisy duck's and mug's analyses 119 and
-/// 103 ms rather than 130 and 120 ms).
+/// copies, 4 rounds: 3 and 2 outside, as when the rounds go on until none turns; the noisy
+/// bench duck then takes two rounds, not three).
 const SETTLED: Real = 0.01;
 
 /// What [`guided_mesh`] made: the mesh, its guide, and the tetrahedra it labelled.
@@ -501,7 +499,7 @@ mod tests {
     fn dense_noisy_plates_keep_their_volume() {
         // 0.1 × 0.1 plates 4, 6 and 8 noise deviations thick, 10,000 noisy samples each: the
         // 2,000 samples are smoothed on all of them and oriented by their planes. Here -1.5,
-        // -2.7 and -2.0 %; smoothed among the samples, +15.4, +3.0 and 0.0 %.
+        // -2.7 and -1.9 %; smoothed among the samples, +15.4, +3.0 and 0.0 %.
         let sigma = 0.0005;
         for deviations in [4.0, 6.0, 8.0] {
             let thickness = deviations * sigma;
