@@ -13,12 +13,14 @@
 //! | step / radius | 0.1 | 0.2 | 0.25 | 0.3 | 0.4 | 0.5 | 0.7 | 1.0 |
 //! |---|---|---|---|---|---|---|---|---|
 //! | without normals, as clean | 0 | 3 | 2 | 4 | 5 | 6 | 21 | 30 |
-//! | without normals, smoothed | 2 | 2 | 3 | 3 | 3 | 4 | 3 | 2 |
+//! | without normals, smoothed | 1 | 0 | 1 | 2 | 1 | 2 | 3 | 2 |
 //! | with normals, as clean | 0 | 0 | 0 | 0 | 0 | 1 | 5 | 10 |
-//! | with normals, smoothed | 3 | 3 | 2 | 3 | 3 | 3 | 3 | 3 |
+//! | with normals, smoothed | 0 | 0 | 0 | 0 | 0 | 0 | 1 | 1 |
 //!
 //! So a cloud is smoothed beyond a step of 0.25 of the radius without normals, 0.65 with:
-//! normals, which rounding leaves alone, carry the clean path further.
+//! normals, which rounding leaves alone, carry the clean path further. (The limits were
+//! chosen before such 10,000-point clouds had their samples smoothed on all their points,
+//! when the smoothed rows read 2 2 3 3 3 4 3 2 and 3 3 2 3 3 3 3 3.)
 
 use super::decimate::radius;
 use super::smooth::median;

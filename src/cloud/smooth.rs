@@ -334,8 +334,9 @@ pub fn is_noisy(cloud: &PointCloud, options: &SmoothOptions) -> bool {
 pub struct Smoothed {
     pub cloud: PointCloud,
     pub walls: Vec<Option<Vector>>,
-    /// Each point's fitted normal, of either sign: its wall face's, else its quadric's plane's
-    /// (empty when not smoothed).
+    /// Each point's normal, of either sign, from [`smooth_at`]: its wall face's, else the
+    /// plane's of [`AXIS_NEIGHBOURS`] times its quadric's neighbours (empty from [`smooth`],
+    /// whose orientation fits its own, and when not smoothed).
     pub axes: Vec<Vector>,
     /// The noise's deviation, estimated from how far the points moved (0 when not smoothed).
     pub noise: Real,
@@ -359,13 +360,23 @@ impl Smoothed {
 /// without normals, a point on one face of a thin wall is projected onto that face instead.
 pub fn smooth(cloud: &PointCloud, options: &SmoothOptions) -> Smoothed {
     let every: Vec<usize> = (0..cloud.len()).collect();
-    smooth_at(cloud, &every, options)
+    smooth_points(cloud, &every, options, false)
 }
 
 /// The points `at` of `cloud` (indices) smoothed as by [`smooth`], but each fitted to its
 /// neighbours among all of `cloud`'s points: the samples of a decimated noisy cloud smoothed
-/// on the denser cloud they were drawn from.
+/// on the denser cloud they were drawn from; with their axes.
 pub fn smooth_at(cloud: &PointCloud, at: &[usize], options: &SmoothOptions) -> Smoothed {
+    smooth_points(cloud, at, options, true)
+}
+
+/// [`smooth_at`], with the points' axes or without them.
+fn smooth_points(
+    cloud: &PointCloud,
+    at: &[usize],
+    options: &SmoothOptions,
+    with_axes: bool,
+) -> Smoothed {
     let unchanged = || match at.len() == cloud.len() {
         true => Smoothed::unchanged(cloud.clone()),
         false => Smoothed::unchanged(cloud.select(at)),
@@ -373,7 +384,10 @@ pub fn smooth_at(cloud: &PointCloud, at: &[usize], options: &SmoothOptions) -> S
     let Some(fit) = NonZero::new(options.fit_neighbours.min(cloud.len())) else {
         return unchanged();
     };
-    let axis = NonZero::new((AXIS_NEIGHBOURS * fit.get()).min(cloud.len())).unwrap_or(fit);
+    let axis = match with_axes {
+        true => NonZero::new((AXIS_NEIGHBOURS * fit.get()).min(cloud.len())).unwrap_or(fit),
+        false => fit,
+    };
     let points = cloud.points();
     let tree = kd_tree(points);
     // With normals, a point's neighbourhood holds its own face only (see `neighbourhood`).
@@ -387,11 +401,18 @@ pub fn smooth_at(cloud: &PointCloud, at: &[usize], options: &SmoothOptions) -> S
             None => {
                 let around = neighbourhood(cloud, i, &tree, axis);
                 let fitted = &around[..fit.get().min(around.len())];
-                let axis = PrincipalFrame::of(&around).axes[0];
+                let axis = match with_axes {
+                    true => PrincipalFrame::of(&around).axes[0],
+                    false => Vector::zeros(),
+                };
                 (project_on_quadric(&points[i], fitted), axis)
             }
         })
         .unzip();
+    let axes = match with_axes {
+        true => axes,
+        false => Vec::new(),
+    };
     // A point moves along its normal by the noise there: |N(0, σ²)|, whose median is 0.674 σ.
     let moved: Vec<Real> = (at.iter().zip(&projected))
         .map(|(&i, q)| (q - points[i]).norm())
