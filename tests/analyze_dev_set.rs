@@ -332,6 +332,39 @@ fn a_part_sampled_more_sparsely_is_not_taken_for_outliers() {
 }
 
 #[test]
+fn outliers_among_clean_points_are_isolated_and_the_volume_kept() {
+    // The dev set's full clouds with outliers uniform in the bounding box enlarged by a quarter
+    // on every side, as its noisy clouds have them: 10 % with (random) normals, 5 % without.
+    // The paper's rule alone kept those a few spacings off the surface, and a clean cloud is
+    // meshed as it is: 13 and 8 of 30 objects outside 3 % (2 %: 1 and 1; 5 % with normals:
+    // 2; 10 % without: 23). Isolated by their neighbours' sums too (`cloud/denoise.rs`): 2
+    // and 3 (2 %: 1 and 1; 5 % with normals: 1; 10 % without: 5): the shape sorter and the
+    // servo horn (+6.1 and +5.2 %), and the mug, the shape sorter and the xarm link (+3.2,
+    // +4.1 and -8.0 %).
+    for (fraction, with_normals, bound) in [(0.10, true, 2), (0.05, false, 3)] {
+        let mut outside = Vec::new();
+        for object in common::objects() {
+            let id = object["id"].as_str().unwrap();
+            let full = common::cloud(object["clouds"]["full"]["ply"].as_str().unwrap());
+            let full = match with_normals {
+                true => full,
+                false => PointCloud::new(full.points().to_vec(), None).unwrap(),
+            };
+            let cloud = common::with_outliers(&full, fraction, 80);
+            let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new());
+            let error = analysis.map_or(f64::NAN, |a| {
+                a.object.volume / object["volume"].as_f64().unwrap() - 1.0
+            });
+            if error.is_nan() || error.abs() > 0.03 {
+                outside.push(format!("{id} {error:+.3}"));
+            }
+        }
+        eprintln!("{fraction} outliers, normals {with_normals}: outside 3 % {outside:?}");
+        assert!(outside.len() <= bound, "{outside:?}");
+    }
+}
+
+#[test]
 fn clouds_on_a_coarse_grid_are_smoothed_and_keep_the_volume() {
     // 10,000-point samples rounded to a grid of 0.7 (without normals) or 1.0 (with) of the
     // decimation radius: taken for clean, the first five lost 8–30 % of their volume, and the

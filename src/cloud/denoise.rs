@@ -17,6 +17,32 @@
 //! The bunny went from −7.3 to −9.9 %. With outliers uniform in the enlarged bounding box, as
 //! the dev set's noisy clouds have them, the dev and holdout-sized figures are unchanged, and
 //! with 5 % of them the duck goes from −13.1 to −4.1 %.
+//!
+//! The rule's mean is also what lets outliers through: 3 × the mean of the sums reaches a few
+//! spacings off the surface, and outliers inflate the mean further. Of 200 outliers uniform in
+//! the enlarged bounding box of a clean 10,000-point sample, 12–27 were kept, half of them over
+//! 2 % of the diagonal off the surface, inside the object as often as outside. A noisy cloud's
+//! smoothing projects them onto the surface, but a clean cloud is meshed as it is, and there
+//! they carved cones into the solid or raised spikes the long-face clean-up did not all catch.
+//! So a point is also isolated when its sum exceeds twice the median of its neighbours' sums
+//! ([`DenoiseOptions::local_isolation`]): on a surface, neighbours sample it alike, and a point
+//! off it is farther from all of them than they are from each other (the sheet rule bounds a
+//! kept point's spread by the same measure). Dev objects, fresh 10,000-point samples
+//! (`SPEC.md`'s reduction size) with outliers in the enlarged box, objects of 30 outside 3 %
+//! (scratch `outlier_eval`):
+//!
+//! | outliers | with normals: paper's rule | and the local one | without normals: paper's | local |
+//! |---|---|---|---|---|
+//! | 2 % | 1 | 0 | 5 | 1 |
+//! | 5 % | 2 | 1 | 11 | 2 |
+//! | 10 % | 11 | 1 | 28 | 5 |
+//!
+//! Noisy 10,000-point copies (the dev set's recipe, 2 % outliers; three draws) went from 5 to
+//! 1 of 333 outside 6 %. Of clean clouds' points it removes none of the dev set's full clouds
+//! or of 800-point samples, 3 of 300,000 of 10,000-point ones; a point that only its
+//! neighbours' sums isolate is kept when it lies on a sheet with them, as the rim of a part
+//! sampled more sparsely than the rest does. Single views lose 203 of their 150,000 points,
+//! not 143, at the grazing rims where the sampling thins out.
 
 use std::num::NonZero;
 
@@ -42,6 +68,12 @@ pub struct DenoiseOptions {
     /// ... and its sum is at most this multiple of the median of its neighbours' sums
     /// (default 2).
     pub sheet_spread: Real,
+    /// A point whose sum exceeds this multiple of the median of its neighbours' sums is
+    /// isolated too, unless it lies on a sheet with them (default 2; with 10 % outliers, 1.5
+    /// left 1 and 4 of 30 objects outside 3 % with and without normals, 2 left 1 and 5, 2.5
+    /// left 3 and 13; but 1.5 also removed 86 of the 60,000 points of the dev set's clean
+    /// full clouds, where 2 removes none; `INFINITY` is the paper's rule alone).
+    pub local_isolation: Real,
 }
 
 impl Default for DenoiseOptions {
@@ -52,6 +84,7 @@ impl Default for DenoiseOptions {
             max_isolated_ratio: 0.99,
             sheet_flatness: 0.2,
             sheet_spread: 2.0,
+            local_isolation: 2.0,
         }
     }
 }
@@ -64,27 +97,36 @@ pub fn denoise(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usi
     };
     let tree = kd_tree(cloud.points());
     let with_self = k.saturating_add(1);
-    // Each point's query is independent: in parallel (the order of the answers is kept).
-    let nearest = |p: &Point| {
-        tree.query(&[p.x, p.y, p.z])
-            .nearest_n::<SquaredEuclidean<f64>>(with_self)
-            .execute()
-    };
-    let sums: Vec<Real> = (cloud.points().par_iter())
-        .map(|p| nearest(p).iter().map(|n| n.distance.sqrt()).sum())
-        .collect();
+    // Each point's sum and its k nearest (itself left out), in parallel.
+    let k = k.get();
+    let mut sums = vec![0.0; cloud.len()];
+    let mut nearest = vec![0u32; cloud.len() * k];
+    (sums.par_iter_mut().zip(nearest.par_chunks_mut(k)))
+        .zip(cloud.points().par_iter())
+        .for_each(|((sum, around), p)| {
+            let near = (tree.query(&[p.x, p.y, p.z]))
+                .nearest_n::<SquaredEuclidean<f64>>(with_self)
+                .execute();
+            *sum = near.iter().map(|n| n.distance.sqrt()).sum();
+            for (slot, n) in around.iter_mut().zip(near.iter().skip(1)) {
+                *slot = n.item;
+            }
+        });
     let mean = sums.iter().sum::<Real>() / sums.len() as Real;
-    // Asked again only of the points the rule isolates, a few.
-    let sparse_sheet = |i: usize| {
-        let around: Vec<u32> = nearest(&cloud.points()[i])
-            .iter()
-            .skip(1)
-            .map(|n| n.item)
-            .collect();
-        on_a_sheet(cloud.points(), &sums, i, &around, options)
+    // A point the paper's rule isolates is kept on a sparse sheet; one that only its
+    // neighbours' sums isolate, on any sheet (a sparser part's rim, among denser neighbours).
+    let kept = |i: usize| {
+        let around = &nearest[i * k..(i + 1) * k];
+        if sums[i] > options.isolation_factor * mean {
+            return on_a_sheet(cloud.points(), &sums, i, around, options);
+        }
+        let sums_around: Vec<Real> = around.iter().map(|&j| sums[j as usize]).collect();
+        sums[i] <= options.local_isolation * median(&sums_around)
+            || flatness(cloud.points(), i, around) < options.sheet_flatness
     };
     let keep: Vec<usize> = (0..sums.len())
-        .filter(|&i| sums[i] <= options.isolation_factor * mean || sparse_sheet(i))
+        .into_par_iter()
+        .filter(|&i| kept(i))
         .collect();
     let isolated = sums.len() - keep.len();
     let ratio = isolated as Real / sums.len() as Real;
@@ -95,7 +137,8 @@ pub fn denoise(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usi
 }
 
 /// Whether point `i`, whose neighbours are `nearest` and whose sum is `sums[i]`, lies on a
-/// sparsely sampled sheet of the surface (see the module's notes).
+/// sparsely sampled sheet of the surface (see the module's notes): flat with its neighbours,
+/// and spaced like them.
 fn on_a_sheet(
     points: &[Point],
     sums: &[Real],
@@ -107,9 +150,14 @@ fn on_a_sheet(
     if around.is_empty() || sums[i] > options.sheet_spread * median(&around) {
         return false;
     }
+    flatness(points, i, nearest) < options.sheet_flatness
+}
+
+/// The thickness over spread of point `i` and its `nearest` together.
+fn flatness(points: &[Point], i: usize, nearest: &[u32]) -> Real {
     let mut sheet: Vec<Point> = nearest.iter().map(|&j| points[j as usize]).collect();
     sheet.push(points[i]);
-    PrincipalFrame::of(&sheet).flatness() < options.sheet_flatness
+    PrincipalFrame::of(&sheet).flatness()
 }
 
 /// The vertices of `mesh` all of whose faces are long (perimeter over twice the mean): points
@@ -152,6 +200,30 @@ mod tests {
         let (clean, removed) = denoise(&cloud, &DenoiseOptions::default());
         assert_eq!(removed, 2);
         assert_eq!(clean.len(), 400);
+        assert!(clean.points().iter().all(|p| p.z == 0.0));
+    }
+
+    #[test]
+    fn outliers_a_few_spacings_off_the_surface_are_isolated_by_their_neighbours() {
+        // A plane sampled at spacing 1, and three points 3 to 4 spacings above or below it:
+        // their sums are about 2.4 times their neighbours', but under 3 times the mean.
+        let mut points: Vec<Point> = (0..400)
+            .map(|i| Point::new((i % 20) as Real, (i / 20) as Real, 0.0))
+            .collect();
+        let outliers = [
+            Point::new(5.5, 5.5, 3.0),
+            Point::new(12.3, 8.7, -4.0),
+            Point::new(15.0, 14.2, 3.5),
+        ];
+        points.extend(outliers);
+        let cloud = PointCloud::new(points, None).unwrap();
+        let paper = DenoiseOptions {
+            local_isolation: Real::INFINITY,
+            ..DenoiseOptions::default()
+        };
+        assert_eq!(denoise(&cloud, &paper).1, 0, "the paper's rule keeps them");
+        let (clean, removed) = denoise(&cloud, &DenoiseOptions::default());
+        assert_eq!(removed, 3);
         assert!(clean.points().iter().all(|p| p.z == 0.0));
     }
 

@@ -82,15 +82,41 @@ pub fn noisy_copy(full: &PointCloud, diagonal: f64, seed: u64) -> PointCloud {
     let noise = Normal::new(0.0, 0.005 * diagonal).unwrap();
     let mut jitter = |p: &Point| p + Vector::from_fn(|_, _| noise.sample(&mut rng));
     let mut points: Vec<Point> = full.points().iter().map(&mut jitter).collect();
-    let (lo, hi) = bounding_box(full.points());
-    let (lo, extent) = (lo - (hi - lo) * 0.25, (hi - lo) * 1.5);
     let outliers = (0.02 * full.len() as f64).round() as usize;
-    points.extend((0..outliers).map(|_| {
-        let uniform = Vector::from_fn(|_, _| rng.random::<f64>());
-        lo + extent.component_mul(&uniform)
-    }));
+    points.extend(uniform_outliers(full.points(), outliers, &mut rng));
     points.shuffle(&mut rng);
     PointCloud::new(points, None).unwrap()
+}
+
+/// `count` points uniform in the bounding box of `points` enlarged by 25 % of its extent on
+/// every side.
+fn uniform_outliers(points: &[Point], count: usize, rng: &mut ChaCha8Rng) -> Vec<Point> {
+    let (lo, hi) = bounding_box(points);
+    let (lo, extent) = (lo - (hi - lo) * 0.25, (hi - lo) * 1.5);
+    (0..count)
+        .map(|_| lo + extent.component_mul(&Vector::from_fn(|_, _| rng.random::<f64>())))
+        .collect()
+}
+
+/// `cloud` with round(`fraction` × N) outliers added as [`noisy_copy`] adds them (with random
+/// unit normals when the cloud has normals), shuffled: a clean scan's flying pixels and
+/// clutter.
+pub fn with_outliers(cloud: &PointCloud, fraction: f64, seed: u64) -> PointCloud {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let count = (fraction * cloud.len() as f64).round() as usize;
+    let outliers = uniform_outliers(cloud.points(), count, &mut rng);
+    let normals = cloud.normals().map(|normals| {
+        let random = (0..count).map(|_| Vector::from(rand_distr::UnitSphere.sample(&mut rng)));
+        normals.iter().copied().chain(random).collect::<Vec<_>>()
+    });
+    let mut order: Vec<usize> = (0..cloud.len() + count).collect();
+    order.shuffle(&mut rng);
+    let points: Vec<Point> = cloud.points().iter().copied().chain(outliers).collect();
+    PointCloud::new(
+        order.iter().map(|&i| points[i]).collect(),
+        normals.map(|normals| order.iter().map(|&i| normals[i]).collect()),
+    )
+    .unwrap()
 }
 
 /// A single view of `mesh` drawn by the recipe of the data set's README: a pinhole camera at
