@@ -27,15 +27,15 @@
 //! So a point is also isolated when its sum exceeds twice the median of its neighbours' sums
 //! ([`DenoiseOptions::local_isolation`]): on a surface, neighbours sample it alike, and a point
 //! off it is farther from all of them than they are from each other (the sheet rule bounds a
-//! kept point's spread by the same measure). Dev objects, fresh 10,000-point samples
-//! (`SPEC.md`'s reduction size) with outliers in the enlarged box, objects of 30 outside 3 %
-//! (scratch `outlier_eval`):
+//! kept point's spread by the same measure). Dev objects, 10,000-point samples of their true
+//! meshes (`SPEC.md`'s reduction size) with outliers in the enlarged box, objects of 30
+//! outside 3 % (`cargo run --release --example outlier_clouds [normals]`):
 //!
-//! | outliers | with normals: paper's rule | and the local one | without normals: paper's | local |
+//! | outliers | with normals: the paper's rule | and the local one | without: the paper's | local |
 //! |---|---|---|---|---|
-//! | 2 % | 1 | 0 | 5 | 1 |
-//! | 5 % | 2 | 1 | 11 | 2 |
-//! | 10 % | 11 | 1 | 28 | 5 |
+//! | 2 % | 0 | 0 | 5 | 2 |
+//! | 5 % | 3 | 0 | 14 | 2 |
+//! | 10 % | 12 | 1 | 28 | 6 |
 //!
 //! Noisy 10,000-point copies (the dev set's recipe, 2 % outliers; three draws) went from 5 to
 //! 1 of 333 outside 6 %. Of clean clouds' points it removes none of the dev set's full clouds
@@ -70,8 +70,8 @@ pub struct DenoiseOptions {
     pub sheet_spread: Real,
     /// A point whose sum exceeds this multiple of the median of its neighbours' sums is
     /// isolated too, unless it lies on a sheet with them (default 2; with 10 % outliers, 1.5
-    /// left 1 and 4 of 30 objects outside 3 % with and without normals, 2 left 1 and 5, 2.5
-    /// left 3 and 13; but 1.5 also removed 86 of the 60,000 points of the dev set's clean
+    /// left 1 and 2 of 30 objects outside 3 % with and without normals, 2 left 1 and 6, 2.5
+    /// left 2 and 8; but 1.5 also removed 86 of the 60,000 points of the dev set's clean
     /// full clouds, where 2 removes none; `INFINITY` is the paper's rule alone).
     pub local_isolation: Real,
 }
