@@ -5,16 +5,16 @@
 //! noise probe does not see: a point's few nearest neighbours lie on one terrace, flat, so the
 //! cloud passes for clean, and the crust, which takes the points as lying on the surface,
 //! meshes the staircase. On the dev objects' 10,000-point samples without normals, rounded to
-//! a step of 0.7 of the decimation radius (eq. (1); 1.4 mm on the 10 cm duck), 21 of 30
-//! fell outside 3 % of their volume, down to -30 % (at a step of one radius, all 30); smoothed
+//! a step of 0.7 of the decimation radius (eq. (1); 1.4 mm on the 10 cm duck), 22 of 30
+//! fell outside 3 % of their volume, down to -30 % (at a step of one radius, 28); smoothed
 //! as noisy clouds, 3 (the three whose walls are thinner than the grid). Objects outside 3 %
 //! by the grid's step (`cargo run --release --example quantized_clouds [normals]`):
 //!
 //! | step / radius | 0.1 | 0.2 | 0.25 | 0.3 | 0.4 | 0.5 | 0.7 | 1.0 |
 //! |---|---|---|---|---|---|---|---|---|
-//! | without normals, as clean | 0 | 3 | 2 | 4 | 5 | 6 | 21 | 30 |
-//! | without normals, smoothed | 1 | 0 | 1 | 2 | 1 | 2 | 3 | 2 |
-//! | with normals, as clean | 0 | 0 | 0 | 0 | 0 | 1 | 5 | 10 |
+//! | without normals, as clean | 0 | 2 | 2 | 4 | 5 | 6 | 22 | 28 |
+//! | without normals, smoothed | 1 | 0 | 1 | 2 | 1 | 2 | 3 | 3 |
+//! | with normals, as clean | 0 | 0 | 0 | 0 | 0 | 2 | 5 | 10 |
 //! | with normals, smoothed | 0 | 0 | 0 | 0 | 0 | 0 | 1 | 1 |
 //!
 //! So a cloud is smoothed beyond a step of 0.25 of the radius without normals, 0.65 with:
