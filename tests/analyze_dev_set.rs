@@ -11,6 +11,8 @@ use graspd::geometry::{
 };
 use graspd::planner::{Analysis, AnalyzeOptions, Cancel, analyze};
 use graspd::reconstruct::ReconstructOptions;
+use rand::SeedableRng;
+use rand_distr::{Distribution, Normal};
 use serde_json::Value;
 
 /// One object's measures against the truth.
@@ -247,6 +249,44 @@ fn dense_noisy_clouds_of_thin_walls_keep_the_volume_within_six_percent() {
         }
     }
     assert!(outside.is_empty(), "{outside:?}");
+}
+
+#[test]
+fn heavier_noise_is_smoothed_on_more_neighbours() {
+    // Noise of 0.75 % of the diagonal, half again the dev set's, on 10,000-point samples (and
+    // 2 % outliers): the samples' sixteen neighbours left a residual the crust took for the
+    // surface, and these five lost 20-73 % of their volume (teddy -35.5 %, domino -19.9 %,
+    // traffic cone -37.7 %, random_521 -36.8 %, random_639 -72.6 %). Smoothed again on more
+    // neighbours, as the noise the smoothing measures asks (`cloud::smooth_at_spacing`), all
+    // 30 objects are within 6 % (`cargo run --release --example noise_levels`).
+    for id in [
+        "teddy",
+        "domino",
+        "traffic_cone",
+        "random_521",
+        "random_639",
+    ] {
+        let object = common::object(id);
+        let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
+        let sample = surface_sample(&common::true_mesh(id), 10_000, 200).unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let noise = Normal::new(0.0, 0.0075 * diagonal).unwrap();
+        let points = (sample.points().iter())
+            .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
+            .collect();
+        let cloud = common::with_outliers(&PointCloud::new(points, None).unwrap(), 0.02, 5);
+        let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
+        let row = Row::new(id, &analysis, object);
+        eprintln!(
+            "{id}, noise 0.75 % of the diagonal: volume {:+.4}",
+            row.volume
+        );
+        assert!(
+            row.closed && row.volume.abs() <= 0.06,
+            "{id}: {:+.4}",
+            row.volume
+        );
+    }
 }
 
 #[test]

@@ -65,7 +65,7 @@ pub fn decimation(
         return (0..cloud.len()).collect();
     }
     let tree = kd_tree(cloud.points());
-    let mut rad = radius(hull_area, options);
+    let mut rad = decimation_radius(hull_area, options);
     if !(rad.is_finite() && rad > 0.0) {
         rad = cloud.bounding_box_diagonal() / n.sqrt();
     }
@@ -102,7 +102,7 @@ pub fn decimation(
 }
 
 /// The radius of eq. (1), rad = sqrt(area(hull) / (k n)), that the decimation starts from.
-pub(super) fn radius(hull_area: Real, options: &DecimateOptions) -> Real {
+pub fn decimation_radius(hull_area: Real, options: &DecimateOptions) -> Real {
     (hull_area / (options.k * options.target as Real)).sqrt()
 }
 

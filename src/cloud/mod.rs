@@ -14,7 +14,7 @@ mod quantization;
 mod random_reduction;
 mod smooth;
 
-pub use decimate::{DecimateOptions, decimate, decimation};
+pub use decimate::{DecimateOptions, decimate, decimation, decimation_radius};
 pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
 pub use given_normals::{Normals, outward_normals};
 pub use interpolate::{InterpolateOptions, interpolate};
@@ -22,4 +22,6 @@ pub use layers::WallOptions;
 pub use orient::{Faces, PointAxes, oriented_normals};
 pub use quantization::{grid_step, is_coarsely_quantized};
 pub use random_reduction::random_reduction;
-pub use smooth::{SmoothOptions, Smoothed, is_noisy, noise_probe, smooth, smooth_at};
+pub use smooth::{
+    SmoothOptions, Smoothed, is_noisy, noise_probe, smooth, smooth_at, smooth_at_spacing,
+};

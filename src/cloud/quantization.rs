@@ -22,7 +22,7 @@
 //! chosen before such 10,000-point clouds had their samples smoothed on all their points,
 //! when the smoothed rows read 2 2 3 3 3 4 3 2 and 3 3 2 3 3 3 3 3.)
 
-use super::decimate::radius;
+use super::decimate::decimation_radius;
 use super::smooth::median;
 use super::{DecimateOptions, SmoothOptions};
 use crate::geometry::{PointCloud, Real};
@@ -65,7 +65,7 @@ pub fn is_coarsely_quantized(
         Some(_) => smooth.max_clean_grid_with_normals,
         None => smooth.max_clean_grid,
     };
-    grid_step(cloud) > limit * radius(hull_area, decimate)
+    grid_step(cloud) > limit * decimation_radius(hull_area, decimate)
 }
 
 #[cfg(test)]

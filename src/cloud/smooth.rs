@@ -56,6 +56,13 @@ pub struct SmoothOptions {
     /// A noisy cloud with this many times the points it is decimated to is smoothed on all
     /// of them ([`smooth_at`]), and its samples oriented as if clean (default 3).
     pub min_density_gain: Real,
+    /// Such a cloud's samples are smoothed again on more neighbours when the noise the
+    /// smoothing measures exceeds this fraction of their spacing ([`smooth_at_spacing`];
+    /// default 0.5: the dev set's noise, 0.5 % of the diagonal, measures 0.34–0.52 of it on
+    /// 10,000-point copies of the dev objects, 0.75 % measures 0.51–0.69, 1 % 0.51–0.74)...
+    pub heavy_noise: Real,
+    /// ... on at most this many (default 48).
+    pub max_fit_neighbours: usize,
 }
 
 impl Default for SmoothOptions {
@@ -68,6 +75,8 @@ impl Default for SmoothOptions {
             max_clean_grid: 0.25,
             max_clean_grid_with_normals: 0.65,
             min_density_gain: 3.0,
+            heavy_noise: 0.5,
+            max_fit_neighbours: 48,
         }
     }
 }
@@ -370,6 +379,41 @@ pub fn smooth_at(cloud: &PointCloud, at: &[usize], options: &SmoothOptions) -> S
     smooth_points(cloud, at, options, true)
 }
 
+/// [`smooth_at`], with more neighbours where the noise is heavy for the samples' `spacing`
+/// (the decimation radius): when the noise it measures exceeds
+/// [`SmoothOptions::heavy_noise`] × `spacing`, the points are smoothed again, each on
+/// fit × (noise / (heavy_noise × spacing))² neighbours (a fit's residual falls as the square
+/// root of its points), at most [`SmoothOptions::max_fit_neighbours`].
+///
+/// Sixteen neighbours leave a residual that the crust takes for the surface once the noise
+/// nears the spacing: on 10,000-point copies of the 30 dev objects with noise of 0.75 % and
+/// 1 % of the diagonal (and 2 % outliers), 13 and 27 were outside 6 % of their volume, many
+/// by 30–70 %; smoothed again, 0 and 5 (the three thin-walled objects, whose walls are then
+/// one to three noise deviations thick, the mug and random_946). The dev set's noise is left
+/// as it was: its copies' figures are unchanged (`cargo run --release --example noise_levels`).
+pub fn smooth_at_spacing(
+    cloud: &PointCloud,
+    at: &[usize],
+    spacing: Real,
+    options: &SmoothOptions,
+) -> Smoothed {
+    let first = smooth_at(cloud, at, options);
+    let heavy = options.heavy_noise * spacing;
+    if first.noise <= heavy {
+        return first;
+    }
+    let more = options.fit_neighbours as Real * (first.noise / heavy).powi(2);
+    let fit_neighbours = (more.round() as usize).min(options.max_fit_neighbours);
+    if fit_neighbours <= options.fit_neighbours {
+        return first;
+    }
+    let options = SmoothOptions {
+        fit_neighbours,
+        ..options.clone()
+    };
+    smooth_at(cloud, at, &options)
+}
+
 /// [`smooth_at`], with the points' axes or without them.
 fn smooth_points(
     cloud: &PointCloud,
@@ -510,6 +554,33 @@ mod tests {
             .filter(|(p, a)| a.dot(&p.coords).abs() > 0.95 * p.coords.norm())
             .count();
         assert!(along >= 1990, "{along} of 2000 axes along the normal");
+    }
+
+    #[test]
+    fn heavy_noise_for_the_spacing_is_smoothed_on_more_neighbours() {
+        // The unit sphere's 2,000 samples are spaced 0.051 (eq. (1)); noise of 0.04, 0.8 of it.
+        let spacing = (4.0 * std::f64::consts::PI / (2.43 * 2000.0)).sqrt();
+        let cloud = noisy_sphere(10_000, 0.04, 9);
+        let at: Vec<usize> = (0..cloud.len()).step_by(5).collect();
+        let options = SmoothOptions::default();
+        let once = smooth_at(&cloud, &at, &options);
+        assert!(once.noise > options.heavy_noise * spacing, "{}", once.noise);
+        let again = smooth_at_spacing(&cloud, &at, spacing, &options);
+        let ((mean, spread), (_, spread_once)) = (radii(&again.cloud), radii(&once.cloud));
+        assert!((mean - 1.0).abs() < 0.005, "mean radius {mean}");
+        // Here 0.0200 against 0.0227, on about 24 neighbours.
+        assert!(
+            spread < 0.92 * spread_once,
+            "{spread} against {spread_once}"
+        );
+        // The dev set's noise, a third of the spacing here, is smoothed once.
+        let light = noisy_sphere(10_000, 0.017, 9);
+        assert_eq!(
+            smooth_at_spacing(&light, &at, spacing, &options)
+                .cloud
+                .points(),
+            smooth_at(&light, &at, &options).cloud.points()
+        );
     }
 
     #[test]

@@ -5,8 +5,8 @@ use serde::Serialize;
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
     DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, Normals, PointAxes, SmoothOptions,
-    Smoothed, decimate, decimation, denoise, interpolate, is_coarsely_quantized, is_noisy,
-    long_face_vertices, outward_normals, random_reduction, smooth, smooth_at,
+    Smoothed, decimate, decimation, decimation_radius, denoise, interpolate, is_coarsely_quantized,
+    is_noisy, long_face_vertices, outward_normals, random_reduction, smooth, smooth_at_spacing,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
@@ -259,8 +259,9 @@ struct Built {
 /// mesh sees. Smoothing 10,000 points and then decimating them left meshes that lost most of
 /// their volume (a noisy 10,000-point sphere: -85 %), where the same points decimated and then
 /// smoothed give -0.2 %. But a cloud with three times the points it is decimated to or more
-/// has its samples smoothed on all of them ([`smooth_at`]), so that their neighbourhoods are
-/// narrower than its thin walls, and oriented by their tangent planes too
+/// has its samples smoothed on all of them, so that their neighbourhoods are narrower than its
+/// thin walls, and on more of them where its noise is heavy for the samples' spacing
+/// ([`smooth_at_spacing`]); they are oriented by their tangent planes too
 /// ([`Faces::SmoothedDensely`]). The faces of thin walls that the smoothing finds guide the
 /// orientation of the mesh's normals (see [`faces`]).
 fn build_mesh(
@@ -330,7 +331,10 @@ fn build_mesh(
         let densely =
             noisy && clean.len() as Real >= options.smooth.min_density_gain * kept.len() as Real;
         let samples = match densely {
-            true => timings.time("denoise", || smooth_at(clean, &kept, &options.smooth)),
+            true => timings.time("denoise", || {
+                let spacing = decimation_radius(hull_area, &options.decimate);
+                smooth_at_spacing(clean, &kept, spacing, &options.smooth)
+            }),
             false => smoothed(&clean.select(&kept), timings),
         };
         (samples, None, densely)
