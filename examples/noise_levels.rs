@@ -10,10 +10,8 @@
 mod common;
 
 use graspd::cloud::{denoise, is_noisy};
-use graspd::geometry::{PointCloud, Vector, surface_sample};
+use graspd::geometry::surface_sample;
 use graspd::planner::{AnalyzeOptions, Cancel, analyze};
-use rand::SeedableRng;
-use rand_distr::{Distribution, Normal};
 
 fn main() {
     let levels: Vec<f64> = std::env::args().nth(1).map_or_else(
@@ -31,12 +29,7 @@ fn main() {
             let volume = object["volume"].as_f64().unwrap();
             let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
             let sample = surface_sample(&common::true_mesh(id), 10_000, 200).unwrap();
-            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-            let noise = Normal::new(0.0, level * diagonal).unwrap();
-            let points = (sample.points().iter())
-                .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
-                .collect();
-            let noisy = PointCloud::new(points, None).unwrap();
+            let noisy = common::with_noise(&sample, level * diagonal, 3);
             let cloud = common::with_outliers(&noisy, 0.02, 5);
             let (clean, _) = denoise(&cloud, &Default::default());
             told_noisy += usize::from(is_noisy(&clean, &Default::default()));

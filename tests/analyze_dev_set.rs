@@ -11,8 +11,6 @@ use graspd::geometry::{
 };
 use graspd::planner::{Analysis, AnalyzeOptions, Cancel, analyze};
 use graspd::reconstruct::ReconstructOptions;
-use rand::SeedableRng;
-use rand_distr::{Distribution, Normal};
 use serde_json::Value;
 
 /// One object's measures against the truth.
@@ -269,12 +267,8 @@ fn heavier_noise_is_smoothed_on_more_neighbours() {
         let object = common::object(id);
         let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
         let sample = surface_sample(&common::true_mesh(id), 10_000, 200).unwrap();
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-        let noise = Normal::new(0.0, 0.0075 * diagonal).unwrap();
-        let points = (sample.points().iter())
-            .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
-            .collect();
-        let cloud = common::with_outliers(&PointCloud::new(points, None).unwrap(), 0.02, 5);
+        let noisy = common::with_noise(&sample, 0.0075 * diagonal, 3);
+        let cloud = common::with_outliers(&noisy, 0.02, 5);
         let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
         let row = Row::new(id, &analysis, object);
         eprintln!(

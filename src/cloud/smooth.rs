@@ -389,8 +389,10 @@ pub fn smooth_at(cloud: &PointCloud, at: &[usize], options: &SmoothOptions) -> S
 /// nears the spacing: on 10,000-point copies of the 30 dev objects with noise of 0.75 % and
 /// 1 % of the diagonal (and 2 % outliers), 13 and 27 were outside 6 % of their volume, many
 /// by 30–70 %; smoothed again, 0 and 5 (the three thin-walled objects, whose walls are then
-/// one to three noise deviations thick, the mug and random_946). The dev set's noise is left
-/// as it was: its copies' figures are unchanged (`cargo run --release --example noise_levels`).
+/// one to three noise deviations thick, the mug and random_946;
+/// `cargo run --release --example noise_levels`). At the dev set's noise, the few objects
+/// whose noise measures over half the spacing are smoothed again on 17 neighbours: its
+/// holdout-sized noisy copies are all within 6 % as before, their median error 1.09 → 1.11 %.
 pub fn smooth_at_spacing(
     cloud: &PointCloud,
     at: &[usize],

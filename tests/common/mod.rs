@@ -88,6 +88,16 @@ pub fn noisy_copy(full: &PointCloud, diagonal: f64, seed: u64) -> PointCloud {
     PointCloud::new(points, None).unwrap()
 }
 
+/// `cloud`'s points with N(0, `sigma`²) on every coordinate, without normals.
+pub fn with_noise(cloud: &PointCloud, sigma: f64, seed: u64) -> PointCloud {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let noise = Normal::new(0.0, sigma).unwrap();
+    let points = (cloud.points().iter())
+        .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
+        .collect();
+    PointCloud::new(points, None).unwrap()
+}
+
 /// `count` points uniform in the bounding box of `points` enlarged by 25 % of its extent on
 /// every side.
 fn uniform_outliers(points: &[Point], count: usize, rng: &mut ChaCha8Rng) -> Vec<Point> {
