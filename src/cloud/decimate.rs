@@ -35,7 +35,7 @@ impl Default for DecimateOptions {
 /// Thins `cloud` to about `options.target` points of constant density. `hull_area` is the
 /// surface area of the cloud's convex hull, m². Clouds already within the tolerance of the
 /// target, or smaller, are returned whole. A `noise_free` cloud without normals keeps the
-/// other faces of thin walls by its points' tangent planes (see [`filter`]).
+/// other faces of thin walls by its points' tangent planes (see `filter`).
 pub fn decimate(
     cloud: &PointCloud,
     hull_area: Real,

@@ -207,7 +207,7 @@ fn project_on_quadric(p: &Point, neighbours: &[Point]) -> Point {
 /// ([`SmoothOptions::probe_neighbours`]); `None` for fewer than four points. In a cloud
 /// without normals, where a point's wider neighbourhood ([`SmoothOptions::fit_neighbours`])
 /// lies on two sheets, the smallest neighbourhood is taken on the point's own sheet when that
-/// is flatter (see [`own_sheet`]).
+/// is flatter (see `own_sheet`).
 pub fn noise_probe(cloud: &PointCloud, options: &SmoothOptions) -> Option<Real> {
     let tree = kd_tree(cloud.points());
     let (probed, plain) = probe_flatness(cloud, &tree, options)?;
@@ -240,7 +240,7 @@ fn probe_flatness(
 }
 
 /// Each `probed` point's `plain` flatness, or its own sheet's where that is flatter (see
-/// [`own_sheet`]).
+/// `own_sheet`).
 fn on_own_sheets(
     cloud: &PointCloud,
     tree: &ImmutableKdTree<f64, 3>,
@@ -338,13 +338,13 @@ pub fn is_noisy(cloud: &PointCloud, options: &SmoothOptions) -> bool {
 }
 
 /// A smoothed cloud, and for each of its points found on one face of a thin wall, that
-/// face's outward normal (see [`super::layers`]).
+/// face's outward normal (see the `layers` module).
 #[derive(Debug, Clone)]
 pub struct Smoothed {
     pub cloud: PointCloud,
     pub walls: Vec<Option<Vector>>,
     /// Each point's normal, of either sign, from [`smooth_at`]: its wall face's, else the
-    /// plane's of [`AXIS_NEIGHBOURS`] times its quadric's neighbours (empty from [`smooth`],
+    /// plane's of `AXIS_NEIGHBOURS` (2) times its quadric's neighbours (empty from [`smooth`],
     /// whose orientation fits its own, and when not smoothed).
     pub axes: Vec<Vector>,
     /// The noise's deviation, estimated from how far the points moved (0 when not smoothed).

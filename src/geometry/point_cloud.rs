@@ -43,7 +43,7 @@ impl PointCloud {
     /// depth cameras mark missing returns with NaN). A normal that is non-finite or of zero
     /// length marks a point its estimator could not fit (PCL's normal estimation gives NaN
     /// where a point has too few neighbours): while such points are at most
-    /// [`MAX_UNUSABLE_NORMALS`] of the finite ones they are dropped too, and counted with
+    /// `MAX_UNUSABLE_NORMALS` (10 %) of the finite ones they are dropped too, and counted with
     /// them, and the others keep their normals; beyond that the normals are discarded and
     /// every finite point kept, as a partial set of normals is of no use to later stages.
     pub fn new(
@@ -128,8 +128,8 @@ impl PointCloud {
         self.dropped_non_finite
     }
 
-    /// Whether the input gave normals that were discarded, more than [`MAX_UNUSABLE_NORMALS`]
-    /// of them NaN or zero.
+    /// Whether the input gave normals that were discarded, more than `MAX_UNUSABLE_NORMALS`
+    /// (10 %) of them NaN or zero.
     pub fn discarded_normals(&self) -> bool {
         self.discarded_normals
     }
