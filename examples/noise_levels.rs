@@ -1,6 +1,6 @@
 //! Noise heavier and lighter than the dev set's (`src/cloud/smooth.rs`): each dev object's
 //! 10,000-point sample from its true mesh (the holdout's size), with N(0, σ²) on every
-//! coordinate for σ from 0.25 % to 1 % of the diagonal (the dev set's is 0.5 %) and 2 %
+//! coordinate for σ from 0.25 % to 1.5 % of the diagonal (the dev set's is 0.5 %) and 2 %
 //! outliers, as the dev set's noisy clouds have them; prints how many objects the noise probe
 //! tells noisy and how many fall outside 6 % of their volume.
 //!
@@ -15,7 +15,7 @@ use graspd::planner::{AnalyzeOptions, Cancel, analyze};
 
 fn main() {
     let levels: Vec<f64> = std::env::args().nth(1).map_or_else(
-        || vec![0.0025, 0.005, 0.0075, 0.01],
+        || vec![0.0025, 0.005, 0.0075, 0.01, 0.0125, 0.015],
         |a| {
             a.split(',')
                 .map(|x| x.parse().expect("σ is a number"))
