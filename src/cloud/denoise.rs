@@ -89,7 +89,8 @@ impl Default for DenoiseOptions {
     }
 }
 
-/// The cloud without its isolated points, and how many were removed.
+/// The cloud without its isolated points, by the paper's rule or by their neighbours' sums (see
+/// the module's notes), and how many were removed.
 pub fn denoise(cloud: &PointCloud, options: &DenoiseOptions) -> (PointCloud, usize) {
     let k = options.neighbours.min(cloud.len().saturating_sub(1));
     let Some(k) = NonZero::new(k) else {
