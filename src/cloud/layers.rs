@@ -330,19 +330,11 @@ fn pooled_axes(
 #[cfg(test)]
 mod tests {
     use rand::SeedableRng;
-    use rand_distr::{Distribution, Normal, UnitSphere};
+    use rand_distr::{Distribution, UnitSphere};
 
     use super::*;
+    use crate::cloud::testing::jittered;
     use crate::geometry::{TriMesh, kd_tree, surface_sample};
-
-    /// Noise of deviation `sigma` on every coordinate of `points`.
-    fn jittered(points: &[Point], sigma: Real, seed: u64) -> Vec<Point> {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        let noise = Normal::new(0.0, sigma).unwrap();
-        (points.iter())
-            .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
-            .collect()
-    }
 
     #[test]
     fn both_faces_of_a_noisy_plate_are_found_and_kept_apart() {

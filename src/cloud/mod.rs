@@ -25,3 +25,21 @@ pub use random_reduction::random_reduction;
 pub use smooth::{
     SmoothOptions, Smoothed, is_noisy, noise_probe, smooth, smooth_at, smooth_at_spacing,
 };
+
+/// Helpers for the tests of the cloud stages and of the stages after them.
+#[cfg(test)]
+pub(crate) mod testing {
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, Normal};
+
+    use crate::geometry::{Point, Real, Vector};
+
+    /// Noise of deviation `sigma` on every coordinate of `points`.
+    pub(crate) fn jittered(points: &[Point], sigma: Real, seed: u64) -> Vec<Point> {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let noise = Normal::new(0.0, sigma).unwrap();
+        (points.iter())
+            .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
+            .collect()
+    }
+}

@@ -463,6 +463,7 @@ mod tests {
     use rand_distr::{Distribution, Normal, UnitSphere};
 
     use super::*;
+    use crate::cloud::testing::jittered;
     use crate::cloud::{SmoothOptions, smooth};
     use crate::geometry::{MassProperties, surface_sample};
     use crate::reconstruct::{ReconstructOptions, Tetrahedralization, reconstruct};
@@ -616,11 +617,7 @@ mod tests {
         let (sigma, thickness) = (0.0005, 0.003);
         let plate = TriMesh::cuboid(Point::origin(), Point::new(0.1, 0.1, thickness));
         let sampled = surface_sample(&plate, 2000, 1).unwrap();
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
-        let noise = Normal::new(0.0, sigma).unwrap();
-        let points = (sampled.points().iter())
-            .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
-            .collect();
+        let points = jittered(sampled.points(), sigma, 2);
         let smoothed = smooth(
             &PointCloud::new(points, None).unwrap(),
             &SmoothOptions::default(),

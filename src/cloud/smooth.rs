@@ -25,7 +25,7 @@ use rayon::prelude::*;
 
 use crate::geometry::{Point, PointCloud, Real, Vector, kd_tree};
 
-use super::layers::{WallOptions, two_means, wall_faces_at};
+use super::layers::{WallFace, WallOptions, two_means, wall_faces_at};
 
 /// Parameters of the smoothing.
 #[derive(Debug, Clone, PartialEq)]
@@ -381,8 +381,8 @@ pub fn smooth_at(cloud: &PointCloud, at: &[usize], options: &SmoothOptions) -> S
 
 /// [`smooth_at`], with more neighbours where the noise is heavy for the samples' `spacing`
 /// (the decimation radius): when the noise it measures exceeds
-/// [`SmoothOptions::heavy_noise`] × `spacing`, the points are smoothed again, each on
-/// fit × (noise / (heavy_noise × spacing))² neighbours (a fit's residual falls as the square
+/// [`SmoothOptions::heavy_noise`] × `spacing`, the points are smoothed again (with the same
+/// kd-tree and wall faces), each on fit × (noise / (heavy_noise × spacing))² neighbours (a fit's residual falls as the square
 /// root of its points), at most [`SmoothOptions::max_fit_neighbours`].
 ///
 /// Sixteen neighbours leave a residual that the crust takes for the surface once the noise
@@ -399,7 +399,10 @@ pub fn smooth_at_spacing(
     spacing: Real,
     options: &SmoothOptions,
 ) -> Smoothed {
-    let first = smooth_at(cloud, at, options);
+    let Some(fits) = Fits::new(cloud, at, options) else {
+        return unchanged(cloud, at);
+    };
+    let first = fits.smoothed(options.fit_neighbours, true);
     let heavy = options.heavy_noise * spacing;
     if first.noise <= heavy {
         return first;
@@ -409,11 +412,7 @@ pub fn smooth_at_spacing(
     if fit_neighbours <= options.fit_neighbours {
         return first;
     }
-    let options = SmoothOptions {
-        fit_neighbours,
-        ..options.clone()
-    };
-    smooth_at(cloud, at, &options)
+    fits.smoothed(fit_neighbours, true)
 }
 
 /// [`smooth_at`], with the points' axes or without them.
@@ -423,59 +422,104 @@ fn smooth_points(
     options: &SmoothOptions,
     with_axes: bool,
 ) -> Smoothed {
-    let unchanged = || match at.len() == cloud.len() {
+    match Fits::new(cloud, at, options) {
+        Some(fits) => fits.smoothed(options.fit_neighbours, with_axes),
+        None => unchanged(cloud, at),
+    }
+}
+
+/// The points `at` of `cloud`, not smoothed.
+fn unchanged(cloud: &PointCloud, at: &[usize]) -> Smoothed {
+    match at.len() == cloud.len() {
         true => Smoothed::unchanged(cloud.clone()),
         false => Smoothed::unchanged(cloud.select(at)),
-    };
-    let Some(fit) = NonZero::new(options.fit_neighbours.min(cloud.len())) else {
-        return unchanged();
-    };
-    let axis = match with_axes {
-        true => NonZero::new((AXIS_NEIGHBOURS * fit.get()).min(cloud.len())).unwrap_or(fit),
-        false => fit,
-    };
-    let points = cloud.points();
-    let tree = kd_tree(points);
-    // With normals, a point's neighbourhood holds its own face only (see `neighbourhood`).
-    let faces = match cloud.normals() {
-        Some(_) => vec![None; at.len()],
-        None => wall_faces_at(points, &tree, at, &options.walls),
-    };
-    let (projected, axes): (Vec<Point>, Vec<Vector>) = (at.par_iter().zip(&faces))
-        .map(|(&i, face)| match face {
-            Some(face) => (face.on_face, face.outward),
-            None => {
-                let around = neighbourhood(cloud, i, &tree, axis);
-                let fitted = &around[..fit.get().min(around.len())];
-                let axis = match with_axes {
-                    true => PrincipalFrame::of(&around).axes[0],
-                    false => Vector::zeros(),
-                };
-                (project_on_quadric(&points[i], fitted), axis)
-            }
+    }
+}
+
+/// What smoothing the points `at` of `cloud` needs whatever the quadrics' size: the kd-tree
+/// of all the points, and the faces of thin walls found among them.
+struct Fits<'a> {
+    cloud: &'a PointCloud,
+    at: &'a [usize],
+    tree: ImmutableKdTree<f64, 3>,
+    faces: Vec<Option<WallFace>>,
+}
+
+impl<'a> Fits<'a> {
+    /// `None` when no quadric can be fitted (no points, or no neighbours asked for).
+    fn new(cloud: &'a PointCloud, at: &'a [usize], options: &SmoothOptions) -> Option<Self> {
+        if options.fit_neighbours.min(cloud.len()) == 0 {
+            return None;
+        }
+        let points = cloud.points();
+        let tree = kd_tree(points);
+        // With normals, a point's neighbourhood holds its own face only (see `neighbourhood`).
+        let faces = match cloud.normals() {
+            Some(_) => vec![None; at.len()],
+            None => wall_faces_at(points, &tree, at, &options.walls),
+        };
+        Some(Self {
+            cloud,
+            at,
+            tree,
+            faces,
         })
-        .unzip();
-    let axes = match with_axes {
-        true => axes,
-        false => Vec::new(),
-    };
-    // A point moves along its normal by the noise there: |N(0, σ²)|, whose median is 0.674 σ.
-    let moved: Vec<Real> = (at.iter().zip(&projected))
-        .map(|(&i, q)| (q - points[i]).norm())
-        .collect();
-    let noise = match moved.is_empty() {
-        true => 0.0,
-        false => median(&moved) / HALF_NORMAL_MEDIAN,
-    };
-    let normals = (cloud.normals()).map(|normals| at.iter().map(|&i| normals[i]).collect());
-    match PointCloud::new(projected, normals) {
-        Ok(smoothed) => Smoothed {
-            cloud: smoothed,
-            walls: faces.into_iter().map(|f| f.map(|f| f.outward)).collect(),
-            axes,
-            noise,
-        },
-        Err(_) => unchanged(),
+    }
+
+    /// The points projected onto their quadrics of `fit_neighbours` (or onto their faces),
+    /// with their axes or without them.
+    fn smoothed(&self, fit_neighbours: usize, with_axes: bool) -> Smoothed {
+        let Self {
+            cloud,
+            at,
+            tree,
+            faces,
+        } = self;
+        let points = cloud.points();
+        let fit = NonZero::new(fit_neighbours.min(cloud.len())).unwrap_or(NonZero::<usize>::MIN);
+        let axis = match with_axes {
+            true => NonZero::new((AXIS_NEIGHBOURS * fit.get()).min(cloud.len())).unwrap_or(fit),
+            false => fit,
+        };
+        let (projected, axes): (Vec<Point>, Vec<Vector>) = (at.par_iter().zip(faces))
+            .map(|(&i, face)| match face {
+                Some(face) => (face.on_face, face.outward),
+                None => {
+                    let around = neighbourhood(cloud, i, tree, axis);
+                    let fitted = &around[..fit.get().min(around.len())];
+                    let axis = match with_axes {
+                        true => PrincipalFrame::of(&around).axes[0],
+                        false => Vector::zeros(),
+                    };
+                    (project_on_quadric(&points[i], fitted), axis)
+                }
+            })
+            .unzip();
+        let axes = match with_axes {
+            true => axes,
+            false => Vec::new(),
+        };
+        // A point moves along its normal by the noise there: |N(0, σ²)|, whose median is
+        // 0.674 σ.
+        let moved: Vec<Real> = (at.iter().zip(&projected))
+            .map(|(&i, q)| (q - points[i]).norm())
+            .collect();
+        let noise = match moved.is_empty() {
+            true => 0.0,
+            false => median(&moved) / HALF_NORMAL_MEDIAN,
+        };
+        let normals = (cloud.normals()).map(|normals| at.iter().map(|&i| normals[i]).collect());
+        match PointCloud::new(projected, normals) {
+            Ok(smoothed) => Smoothed {
+                cloud: smoothed,
+                walls: (faces.iter())
+                    .map(|f| f.as_ref().map(|f| f.outward))
+                    .collect(),
+                axes,
+                noise,
+            },
+            Err(_) => unchanged(cloud, at),
+        }
     }
 }
 

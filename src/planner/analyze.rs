@@ -493,10 +493,8 @@ fn guided_mesh(
 
 #[cfg(test)]
 mod tests {
-    use rand::SeedableRng;
-    use rand_distr::{Distribution, Normal};
-
     use super::*;
+    use crate::cloud::testing::jittered;
     use crate::geometry::{Point, surface_sample};
 
     #[test]
@@ -509,11 +507,7 @@ mod tests {
             let thickness = deviations * sigma;
             let plate = TriMesh::cuboid(Point::origin(), Point::new(0.1, 0.1, thickness));
             let sampled = surface_sample(&plate, 10_000, 0).unwrap();
-            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(10);
-            let noise = Normal::new(0.0, sigma).unwrap();
-            let points = (sampled.points().iter())
-                .map(|p| p + Vector::from_fn(|_, _| noise.sample(&mut rng)))
-                .collect();
+            let points = jittered(sampled.points(), sigma, 10);
             let cloud = PointCloud::new(points, None).unwrap();
             let analysis = analyze(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
             let error = analysis.object.volume / (0.01 * thickness) - 1.0;
