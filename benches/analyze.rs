@@ -2,8 +2,8 @@
 //! paper needed about 4.3 s for these stages), and meshing 2,000 points (≤ 30 ms), with the
 //! Delaunay tetrahedralization alone, five points removed from it in place (with the rebuild it
 //! replaced beside it), and the convex hull of 10,000 points (with parry's, which ours
-//! replaced, beside it, and the widening by the normals); and issue 5's whole grasp for
-//! 10,000-point clouds.
+//! replaced, beside it, and the widening by the normals), a noisy mesh moved onto its points;
+//! and issue 5's whole grasp for 10,000-point clouds.
 //! Run with `cargo bench --bench analyze`.
 //!
 //! The clouds are drawn uniformly from the dev duck's and the dev mug's true meshes
@@ -15,14 +15,16 @@ mod common;
 
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use graspd::cloud::{SmoothOptions, smooth};
 use graspd::geometry::{
     Delaunay3, NormalHullOptions, Point, PointCloud, convex_hull, convex_hull_with_sources,
     normal_hull, surface_sample,
 };
 use graspd::planner::{AnalyzeOptions, Cancel, PlanOptions, analyze, plan};
-use graspd::reconstruct::{ReconstructOptions, Tetrahedralization, reconstruct};
+use graspd::reconstruct::{
+    ReconstructOptions, Tetrahedralization, UnbiasOptions, reconstruct, unbias,
+};
 
 fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("analyze");
@@ -72,6 +74,24 @@ fn benches(c: &mut Criterion) {
                 b.iter(|| analyze(black_box(cloud), &AnalyzeOptions::default(), &Cancel::new()))
             });
         }
+        // The noisy mesh moved onto the 10,000 noisy points (within the analysis above).
+        let analysis = analyze(&noisy, &AnalyzeOptions::default(), &Cancel::new());
+        let mesh = analysis.expect("a noisy mesh").mesh;
+        group.bench_function(format!("unbias {id}, 10000 noisy points"), |b| {
+            b.iter_batched(
+                || mesh.clone(),
+                |mut mesh| {
+                    let sigma = 0.005 * diagonal;
+                    unbias(
+                        &mut mesh,
+                        black_box(noisy.points()),
+                        sigma,
+                        &UnbiasOptions::default(),
+                    )
+                },
+                BatchSize::SmallInput,
+            )
+        });
         let noisy = common::cloud(&format!("objects/{id}/noisy.ply"));
         group.bench_function(format!("smooth {id}, 2000 noisy points"), |b| {
             b.iter(|| smooth(black_box(&noisy), &SmoothOptions::default()))

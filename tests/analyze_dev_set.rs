@@ -177,12 +177,15 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
         median(rows.iter().map(|r| r.volume.abs()).collect())
     );
     assert!(rows.iter().all(|r| r.closed));
-    // The issue asks for all within 6 %. The walls of the shape sorter and the servo horn are
-    // 4 noise deviations thick (0.5 % of the object's size), the mug's and the differential
-    // carrier's 8: their two faces' noise layers meet. The smoothing tells them apart (it
-    // merged them, and the four were 26 % to 313 % off); the carrier (-6.3 %, whose thin ribs
-    // are not all found) stays outside.
-    assert!(outside.len() <= 1, "{outside:?}");
+    // The walls of the shape sorter and the servo horn are 4 noise deviations thick (0.5 % of
+    // the object's size), the mug's and the differential carrier's 8: their two faces' noise
+    // layers meet. The smoothing tells them apart (it merged them, and the four were 26 % to
+    // 313 % off). It also left every mesh 0.04–0.17 deviations inside its points, which is
+    // 1–3 % of most objects' volume, and the carrier's walls lost 6.3 %, until the meshes were
+    // moved onto their points (`reconstruct::unbias`): median 1.9 % -> 1.2 %, the carrier
+    // -3.9 %, the servo horn, whose 35 holes the noise fills, +5.7 %.
+    assert!(outside.is_empty(), "{outside:?}");
+    assert!(median(rows.iter().map(|r| r.volume.abs()).collect()) <= 0.015);
 }
 
 #[test]
@@ -216,16 +219,18 @@ fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
         outside.len()
     );
     // Outside: copies of the objects whose walls are 4–8 noise deviations thick (see the test
-    // above); before their faces were told apart, both copies of all four (8 of 60).
+    // above); before their faces were told apart, both copies of all four (8 of 60). The
+    // median fell from 1.5 % to 0.5 % when the meshes were moved onto their points.
     assert!(outside.len() <= 2, "{outside:?}");
-    assert!(median_error <= 0.02);
+    assert!(median_error <= 0.01);
 }
 
 #[test]
 fn dense_noisy_clouds_of_thin_walls_keep_the_volume_within_six_percent() {
     // The holdout's noisy clouds have 10,000 points: smoothed on all of them, the 2,000
     // samples' walls come out as thin as they are. Three fresh copies of each of the three
-    // thin-walled objects (walls and bars 3 to 6 noise deviations thick), here within 4.8 %.
+    // thin-walled objects (walls and bars 3 to 6 noise deviations thick), here within 2.0 %
+    // (5.4 % before the meshes were moved onto their points).
     // Smoothed among the samples, as the dev set's 2,000-point clouds are, about half of such
     // copies were outside 6 %, here 7 of 9: carrier -11.2 / -8.0 / -8.1 %, servo horn
     // +14.9 / +8.1 / +12.0 %, shape sorter +3.0 / +6.3 / +5.3 %.

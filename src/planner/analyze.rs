@@ -15,7 +15,7 @@ use crate::geometry::{
 };
 use crate::reconstruct::{
     DOUBTFUL_GUIDE_WEIGHT, ReconstructError, ReconstructOptions, Reconstruction,
-    Tetrahedralization, confidence,
+    Tetrahedralization, UnbiasOptions, confidence, unbias,
 };
 use crate::segment::{SegmentOptions, Segmentation, segment};
 
@@ -33,6 +33,8 @@ pub struct AnalyzeOptions {
     pub decimate: DecimateOptions,
     pub interpolate: InterpolateOptions,
     pub reconstruct: ReconstructOptions,
+    /// A noisy cloud's mesh moved onto its measured points (default: see the type).
+    pub unbias: UnbiasOptions,
     /// The cloud's hull widened by its normals, when it has them (default: see the type).
     pub hull: NormalHullOptions,
     /// Segmentation of complex objects (paper III; default: the paper's parameters).
@@ -52,6 +54,7 @@ impl Default for AnalyzeOptions {
             decimate: DecimateOptions::default(),
             interpolate: InterpolateOptions::default(),
             reconstruct: ReconstructOptions::default(),
+            unbias: UnbiasOptions::default(),
             hull: NormalHullOptions::default(),
             segment: SegmentOptions::default(),
             descriptor: None,
@@ -252,7 +255,9 @@ struct Built {
 /// area of the cloud's hull (after meshing and interpolating a sparse cloud, paper II-B2),
 /// the smoothing of a noisy cloud, the mesh (labelled twice for a cloud without normals: the
 /// second time guided by normals oriented against the first, see [`guided_mesh`]; so is a
-/// sparse cloud's first mesh), and its re-closing without long-face spikes.
+/// sparse cloud's first mesh), its re-closing without long-face spikes, and a noisy cloud's
+/// mesh moved onto the cleaned points, which its smoothing left a little outside it
+/// ([`unbias`]).
 ///
 /// A `noisy` cloud (told by the cleaned cloud, at its own density) is smoothed where it is
 /// meshed: after the decimation (or before the sparse cloud's first mesh), at the density the
@@ -322,7 +327,12 @@ fn build_mesh(
         let samples = timings.time("decimate", || {
             decimate(&dense, hull_area, !noisy, &options.decimate)
         });
-        (Smoothed::unchanged(samples), Some(measured.cloud), false)
+        // The samples keep the noise the measured points were smoothed for.
+        let samples = Smoothed {
+            noise: measured.noise,
+            ..Smoothed::unchanged(samples)
+        };
+        (samples, Some(measured.cloud), false)
     } else {
         let kept = timings.time("decimate", || {
             decimation(clean, hull_area, !noisy, &options.decimate)
@@ -353,6 +363,7 @@ fn build_mesh(
         mut guide,
         tetrahedra,
     } = guided_mesh(&samples.cloud, faces, &mesh_options, timings)?;
+    let noise = samples.noise;
     let samples = samples.cloud;
     // Paper II-A: points that only long faces reach are residual noise; drop them and re-close.
     let spikes = long_face_vertices(&built.mesh);
@@ -377,7 +388,7 @@ fn build_mesh(
         kept
     };
     let Reconstruction {
-        mesh,
+        mut mesh,
         confidence: mut mesh_confidence,
         ..
     } = built;
@@ -392,6 +403,12 @@ fn build_mesh(
                 mesh_options.confidence_tolerance,
             )
         });
+    }
+    if noisy {
+        let offset = timings.time("mesh", || {
+            unbias(&mut mesh, clean.points(), noise, &options.unbias)
+        });
+        tracing::debug!(offset, noise, "the noisy mesh moved onto its points");
     }
     Ok(Built {
         samples,

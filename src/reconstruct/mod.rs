@@ -11,7 +11,9 @@
 //!    balls of neighbouring tetrahedra intersect (and by the normals, when the cloud has them);
 //! 5. `manifold.rs`: relabelling until the inside is one solid whose boundary is a 2-manifold;
 //! 6. `boundary.rs`: the faces between inside and outside, oriented outward;
-//! 7. [`confidence`]: the fraction of points the mesh represents.
+//! 7. [`confidence`]: the fraction of points the mesh represents;
+//! 8. [`unbias`]: a noisy cloud's mesh moved onto its points, which its smoothing left
+//!    a little outside it.
 
 mod boundary;
 mod circumspheres;
@@ -20,12 +22,14 @@ mod labelling;
 mod manifold;
 mod poles;
 mod shield;
+mod unbias;
 
 use std::time::Instant;
 
 use crate::geometry::{Delaunay3, DelaunayError, Point, PointCloud, TriMesh, Vector};
 
 pub use confidence::confidence;
+pub use unbias::{UnbiasOptions, unbias};
 
 /// Parameters of the reconstruction; the defaults are the paper's, but the guide's weight,
 /// which is ours.
