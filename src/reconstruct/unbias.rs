@@ -28,11 +28,12 @@ pub struct UnbiasOptions {
     /// The offset is measured and applied only where the mesh, behind a point's nearest face
     /// or under a vertex, is at least this many noise deviations thick (default 8: with the
     /// trim of 3, a point of the opposite face is counted only when its noise reaches 5
-    /// deviations, once in three million points; at 6 and 4 the servo horn's plate, 3 thick,
-    /// was thickened in more places, and its volume went from +5.2 % to +6.6 % and +8.1 %).
+    /// deviations, once in three million points. At 6 and 4 the dev servo horn's plate, 3
+    /// thick, was thickened in more places: +6.6 % and +8.1 %, against +5.7 % at 8 and +5.2 %
+    /// unmoved).
     pub min_thickness: Real,
     /// The offset is measured on at most this many points, evenly taken (default 2,000: its
-    /// standard error is then about a hundredth of the noise).
+    /// standard error is then about a fiftieth of the noise).
     pub max_points: usize,
 }
 
@@ -57,9 +58,9 @@ pub fn unbias(mesh: &mut TriMesh, points: &[Point], noise: Real, options: &Unbia
     let Ok(rays) = SurfaceRays::new(mesh) else {
         return 0.0;
     };
-    let min_thickness = options.min_thickness * noise;
+    let reach = options.min_thickness * noise;
+    let thick = |at: &Point, normal: &Vector| !rays.blocked(at, &(at - normal * reach));
     let step = points.len().div_ceil(options.max_points.max(1));
-    let thick = |at: &Point, normal: &Vector| !rays.blocked(at, &(at - normal * min_thickness));
     let offsets: Vec<Real> = (points.par_iter().step_by(step))
         .filter_map(|p| {
             let (q, face) = rays.nearest(p);
