@@ -180,7 +180,7 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
     // The walls of the shape sorter and the servo horn are 4 noise deviations thick (0.5 % of
     // the object's size), the mug's and the differential carrier's 8: their two faces' noise
     // layers meet. The smoothing tells them apart (it merged them, and the four were 26 % to
-    // 313 % off). It also left every mesh 0.04–0.17 deviations inside its points, which is
+    // 313 % off). It also left every mesh 0.01–0.2 deviations inside its points, which is
     // 1–3 % of most objects' volume, and the carrier's walls lost 6.3 %, until the meshes were
     // moved onto their points (`reconstruct::unbias`): median 1.9 % -> 1.2 %, the carrier
     // -3.9 %, the servo horn, whose 35 holes the noise fills, +5.7 %.
