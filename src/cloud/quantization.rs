@@ -13,14 +13,15 @@
 //! | step / radius | 0.1 | 0.2 | 0.25 | 0.3 | 0.4 | 0.5 | 0.7 | 1.0 |
 //! |---|---|---|---|---|---|---|---|---|
 //! | without normals, as clean | 0 | 2 | 2 | 4 | 5 | 6 | 22 | 28 |
-//! | without normals, smoothed | 1 | 0 | 1 | 2 | 1 | 2 | 3 | 3 |
+//! | without normals, smoothed | 1 | 1 | 1 | 2 | 1 | 2 | 2 | 3 |
 //! | with normals, as clean | 0 | 0 | 0 | 0 | 0 | 2 | 5 | 10 |
-//! | with normals, smoothed | 0 | 0 | 0 | 0 | 0 | 0 | 1 | 1 |
+//! | with normals, smoothed | 0 | 0 | 1 | 0 | 0 | 0 | 0 | 1 |
 //!
 //! So a cloud is smoothed beyond a step of 0.25 of the radius without normals, 0.65 with:
 //! normals, which rounding leaves alone, carry the clean path further. (The limits were
 //! chosen before such 10,000-point clouds had their samples smoothed on all their points,
-//! when the smoothed rows read 2 2 3 3 3 4 3 2 and 3 3 2 3 3 3 3 3.)
+//! when the smoothed rows read 2 2 3 3 3 4 3 2 and 3 3 2 3 3 3 3 3; and before a smoothed
+//! cloud's mesh was moved onto its points, 1 0 1 2 1 2 3 3 and 0 0 0 0 0 0 1 1.)
 
 use super::decimate::decimation_radius;
 use super::smooth::median;

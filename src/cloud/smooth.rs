@@ -382,8 +382,9 @@ pub fn smooth_at(cloud: &PointCloud, at: &[usize], options: &SmoothOptions) -> S
 /// [`smooth_at`], with more neighbours where the noise is heavy for the samples' `spacing`
 /// (the decimation radius): when the noise it measures exceeds
 /// [`SmoothOptions::heavy_noise`] × `spacing`, the points are smoothed again (with the same
-/// kd-tree and wall faces), each on fit × (noise / (heavy_noise × spacing))² neighbours (a fit's residual falls as the square
-/// root of its points), at most [`SmoothOptions::max_fit_neighbours`].
+/// kd-tree and wall faces), each on fit × (noise / (heavy_noise × spacing))² neighbours (a
+/// fit's residual falls as the square root of its points), at most
+/// [`SmoothOptions::max_fit_neighbours`].
 ///
 /// Sixteen neighbours leave a residual that the crust takes for the surface once the noise
 /// nears the spacing: on 10,000-point copies of the 30 dev objects with noise of 0.75 % and

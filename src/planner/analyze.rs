@@ -517,8 +517,9 @@ mod tests {
     #[test]
     fn dense_noisy_plates_keep_their_volume() {
         // 0.1 × 0.1 plates 4, 6 and 8 noise deviations thick, 10,000 noisy samples each: the
-        // 2,000 samples are smoothed on all of them and oriented by their planes. Here -1.5,
-        // -2.7 and -1.9 %; smoothed among the samples, +15.4, +3.0 and 0.0 %.
+        // 2,000 samples are smoothed on all of them and oriented by their planes. Here -1.2,
+        // -2.5 and -1.2 % (-1.5, -2.7 and -1.9 % before the mesh was moved onto the points);
+        // smoothed among the samples, +15.4, +3.0 and 0.0 %.
         let sigma = 0.0005;
         for deviations in [4.0, 6.0, 8.0] {
             let thickness = deviations * sigma;

@@ -121,12 +121,8 @@ pub fn with_outliers(cloud: &PointCloud, fraction: f64, seed: u64) -> PointCloud
     });
     let mut order: Vec<usize> = (0..cloud.len() + count).collect();
     order.shuffle(&mut rng);
-    let points: Vec<Point> = cloud.points().iter().copied().chain(outliers).collect();
-    PointCloud::new(
-        order.iter().map(|&i| points[i]).collect(),
-        normals.map(|normals| order.iter().map(|&i| normals[i]).collect()),
-    )
-    .unwrap()
+    let points = cloud.points().iter().copied().chain(outliers).collect();
+    PointCloud::new(points, normals).unwrap().select(&order)
 }
 
 /// A single view of `mesh` drawn by the recipe of the data set's README: a pinhole camera at
