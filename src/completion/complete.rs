@@ -7,6 +7,7 @@ use super::mirror_plane::{MirrorSearch, mirror_plane};
 use super::point_noise::point_noise;
 use super::range_image::RangeImage;
 use super::shadow_volume::shadow_volume;
+use super::surface_smoothing::smooth_surface;
 use super::table_footprint::table_footprint;
 use super::table_frame::TableFrame;
 use super::{Completion, CompletionError, CompletionKind, CompletionOptions, ObservedView};
@@ -39,15 +40,37 @@ pub fn complete(
                 .collect()
         })
         .collect();
-    let observed: Vec<Point> = per_view.iter().flatten().copied().collect();
+    let raw: Vec<Point> = per_view.iter().flatten().copied().collect();
+    if raw.len() < options.min_points.max(4) {
+        return Err(CompletionError::TooFewPoints {
+            found: raw.len(),
+            needed: options.min_points.max(4),
+        });
+    }
+    // Noise and spacing are a view's own: merged views interleave their points, which halves
+    // the spacing and adds one view's noise to the other's.
+    let measured: Vec<_> = (per_view.iter())
+        .filter(|view| view.len() >= options.min_points.max(4))
+        .map(|view| point_noise(view, options.noise_neighbours))
+        .collect();
+    let measured = match measured.is_empty() {
+        true => vec![point_noise(&raw, options.noise_neighbours)],
+        false => measured,
+    };
+    let noise = measured.iter().map(|m| m.noise).fold(0.0, Real::max);
+    let spacing = measured.iter().map(|m| m.spacing).fold(0.0, Real::max);
+    // Each view's depth noise averaged out on its own (two views of a thin wall see its two
+    // sides), and its flying pixels dropped.
+    let outlier = options.outlier_noise * noise + spacing;
+    let observed: Vec<Point> = (per_view.iter())
+        .flat_map(|view| smooth_surface(view, options.smoothing_neighbours, outlier).points)
+        .collect();
     if observed.len() < options.min_points.max(4) {
         return Err(CompletionError::TooFewPoints {
             found: observed.len(),
             needed: options.min_points.max(4),
         });
     }
-    let measured = point_noise(&observed, options.noise_neighbours);
-    let (noise, spacing) = (measured.noise, measured.spacing);
     let n = observed.len() as Real;
     let centroid = observed
         .iter()

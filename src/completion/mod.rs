@@ -12,6 +12,7 @@ mod options;
 mod point_noise;
 mod range_image;
 mod shadow_volume;
+mod surface_smoothing;
 mod table_footprint;
 mod table_frame;
 

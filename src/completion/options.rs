@@ -8,6 +8,12 @@ use crate::geometry::Real;
 pub struct CompletionOptions {
     /// Neighbours of each point in the local plane fits that measure the noise (default 12).
     pub noise_neighbours: usize,
+    /// Neighbours of each point in the plane fit it is projected on, each view on its own
+    /// (default 20).
+    pub smoothing_neighbours: usize,
+    /// A point farther than this many noise deviations plus one spacing from its neighbours'
+    /// plane is a flying pixel, dropped (default 4).
+    pub outlier_noise: Real,
     /// A point is seen to be free when it lies nearer the sensor than every return around its
     /// pixel by this many noise deviations … (default 3)
     pub free_margin_noise: Real,
@@ -49,6 +55,8 @@ impl Default for CompletionOptions {
     fn default() -> Self {
         Self {
             noise_neighbours: 12,
+            smoothing_neighbours: 20,
+            outlier_noise: 4.0,
             free_margin_noise: 3.0,
             free_margin_spacing: 1.0,
             angle_range_deg: 20.0,
