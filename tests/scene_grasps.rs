@@ -50,7 +50,7 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
         plane: None,
         target: None,
     };
-    let ScenePlan { plan, .. } = match plan_views(
+    let ScenePlan { plan, observed, .. } = match plan_views(
         &input,
         &PlanOptions::default(),
         &SceneOptions::default(),
@@ -62,10 +62,23 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
     let grasp = &plan.grasp.grasp;
     let diagonal = object["diagonal"].as_f64().unwrap();
     let mut true_contacts = Vec::new();
+    // Each contact's distance to the true surface, mm, and whether the answer said it was
+    // observed (o) or on completed surface (c).
+    let seen = observed.unwrap_or_default();
+    let offsets: Vec<String> = (grasp.contacts.iter().zip(&seen))
+        .map(|(c, o)| {
+            let tag = if *o { "o" } else { "c" };
+            format!("{:.1}{tag}", 1e3 * rays.distance(&c.position))
+        })
+        .collect();
+    let offsets = format!("[{}], diagonal {:.0} mm", offsets.join(" "), 1e3 * diagonal);
     for c in &grasp.contacts {
         let off = rays.distance(&c.position);
         if off > 0.01 * diagonal {
-            return Some(format!("a contact {:.1} mm off the surface", 1e3 * off));
+            return Some(format!(
+                "a contact {:.1} mm off the surface {offsets}",
+                1e3 * off
+            ));
         }
         if c.position.z < 0.003 {
             return Some(format!(
@@ -126,14 +139,14 @@ fn held(two_views: bool) -> (usize, usize, Vec<String>) {
     (objects.len() - failures.len(), objects.len(), failures)
 }
 
-/// Grasps that hold, at least, from view a alone: a floor under what the pipeline reached
-/// when this test was written (8 of 30), far under what issue 25 asks for (27 of 30). The
-/// misses are contacts off the true surface (the completed mesh is wrong there) and no force
-/// closure on the true normals.
-const ONE_VIEW_FLOOR: usize = 6;
-/// ... and from both views (7 of 30 measured before the two-view scenes were all taken for
-/// scenes; the issue asks for 29 of 30).
-const TWO_VIEWS_FLOOR: usize = 6;
+/// Grasps that hold, at least, from view a alone: a floor under what the pipeline reaches
+/// (15 of 30 measured with the views smoothed, the pieces over one footprint merged and four
+/// times the samples in a scene), far under what issue 25 asks for (27 of 30). The misses
+/// are contacts on completed surface that the completion got wrong, observed contacts at the
+/// object's edges, and grasps whose closure does not survive the true normals.
+const ONE_VIEW_FLOOR: usize = 13;
+/// ... and from both views (17 of 30 measured; the issue asks for 29 of 30).
+const TWO_VIEWS_FLOOR: usize = 15;
 
 #[test]
 fn grasps_planned_on_the_dev_scenes_hold_on_the_true_objects() {

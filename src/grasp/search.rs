@@ -394,6 +394,14 @@ pub fn plan_grasp_in(
             .filter(|&i| i != index && samples[i].quality.force_closure)
             .collect();
         sort_best_first(&mut others, &samples);
+        if !workspace.is_free() {
+            // In a scene, the samples on observed surface first (a stable sort).
+            others.sort_by_key(|&i| {
+                samples[i]
+                    .contacts
+                    .map_or(3, |c| workspace.unobserved(c.as_slice()))
+            });
+        }
         others.truncate(options.polish - 1);
         let candidates: Vec<Candidate> = std::iter::once(index)
             .chain(others)
@@ -408,8 +416,12 @@ pub fn plan_grasp_in(
             .collect();
         let mut polished = polish(&candidates, &part_rays, &surfaces, &quality_of, options);
         if !workspace.is_free() {
-            // In a scene, grasps on observed surface first (a stable sort keeps the ranking).
+            // In a scene, grasps on observed surface first (a stable sort keeps the ranking),
+            // and none that refinement moved onto more completed surface than the sample
+            // chosen had: then the sample itself is the answer.
             polished.sort_by_key(|p| workspace.unobserved(&p.contacts));
+            let floor = workspace.unobserved(contacts.as_slice());
+            polished.retain(|p| workspace.unobserved(&p.contacts) <= floor);
         }
         for p in polished {
             let Some(fingers) = Fingers::from_slice(&p.contacts) else {

@@ -121,10 +121,14 @@ fn analyze_scene(
             completion
         ));
     }
+    let smoothed: Vec<Point> = (completed.cloud.points().iter().zip(&completed.observed))
+        .filter(|(_, seen)| **seen)
+        .map(|(p, _)| *p)
+        .collect();
     let workspace = Workspace::new(
         Some(scene.support.plane),
         scene.obstacle_points(),
-        &measured,
+        &smoothed,
         tolerance,
         WorkspaceOptions::default(),
     );
@@ -162,7 +166,7 @@ pub fn plan_views(
         scene,
         workspace,
     } = analyze_views(input, &options.analyze, scene_options, cancel)?;
-    let plan = search_in(analysis, options, &workspace, cancel)?;
+    let plan = search_in(analysis, &in_scene(options), &workspace, cancel)?;
     Ok(scene_plan(plan, scene, &workspace))
 }
 
@@ -193,8 +197,20 @@ pub fn plan_views_with_experience(
         scene,
         workspace,
     } = analyze_scene(&scene, input.views, &options.analyze, timings, cancel)?;
-    let plan = search_in(analysis, options, &workspace, cancel)?;
+    let plan = search_in(analysis, &in_scene(options), &workspace, cancel)?;
     Ok(scene_plan(plan, scene, &workspace))
+}
+
+/// How many more samples a scene's search draws than a whole object's: it looks for a grasp
+/// whose every contact is on observed surface, which few of Algorithm 1's samples are (its
+/// second finger is cast through the object, to the side the camera did not see).
+const SCENE_SAMPLES: usize = 4;
+
+/// `options` for the search in a scene: [`SCENE_SAMPLES`] times the samples.
+fn in_scene(options: &PlanOptions) -> PlanOptions {
+    let mut options = options.clone();
+    options.grasp.samples = options.grasp.samples.saturating_mul(SCENE_SAMPLES);
+    options
 }
 
 /// The plan with its scene's report, warnings and per-contact observation.

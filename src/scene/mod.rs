@@ -5,6 +5,7 @@
 
 mod convex_hull_2d;
 mod euclidean_clusters;
+mod footprint_merge;
 mod options;
 mod plane_frame;
 mod point_spacing;
@@ -15,6 +16,7 @@ mod support_plane;
 
 pub use convex_hull_2d::{ConvexPolygon, convex_polygon};
 pub use euclidean_clusters::euclidean_clusters;
+pub use footprint_merge::merge_over_footprint;
 pub use options::SceneOptions;
 pub use plane_frame::PlaneFrame;
 pub use point_spacing::point_spacing;

@@ -3,7 +3,7 @@
 
 use super::{
     PlaneFrame, SceneError, SceneOptions, SupportFit, convex_polygon, euclidean_clusters,
-    fit_support_plane, is_real_support, point_spacing, refit_support_plane,
+    fit_support_plane, is_real_support, merge_over_footprint, point_spacing, refit_support_plane,
 };
 use crate::geometry::{Plane, Point, Real, Vector, View, bounding_box};
 
@@ -160,24 +160,33 @@ pub fn segment_scene(
     let needed = options
         .min_cluster_points
         .max((options.min_cluster_fraction * above.len() as Real).ceil() as usize);
-    let clusters: Vec<Cluster> = euclidean_clusters(&above_points, radius)
+    let pieces: Vec<Vec<usize>> = euclidean_clusters(&above_points, radius)
         .into_iter()
         .filter(|c| c.len() >= needed)
-        .map(|c| {
-            let indices: Vec<usize> = c.iter().map(|&k| above[k]).collect();
-            cluster(&points, indices)
-        })
+        .map(|c| c.iter().map(|&k| above[k]).collect())
         .collect();
-    if clusters.is_empty() {
+    if pieces.is_empty() {
         return Err(SceneError::NoObject {
             above: above.len(),
             needed,
         });
     }
-    let target = match input.target {
-        Some(t) => nearest_cluster(&points, &clusters, &t),
+    let chosen = match input.target {
+        Some(t) => nearest_piece(&points, &pieces, &t),
         None => 0,
     };
+    // The pieces over the chosen one's footprint are the same object.
+    let frame = PlaneFrame::of(&plane);
+    let (object, others) = merge_over_footprint(&points, pieces, chosen, &frame, radius);
+    let first = object[0];
+    let mut clusters: Vec<Cluster> = std::iter::once(object)
+        .chain(others)
+        .map(|indices| cluster(&points, indices))
+        .collect();
+    clusters.sort_by_key(|c| std::cmp::Reverse(c.indices.len()));
+    let target = (clusters.iter())
+        .position(|c| c.indices.first() == Some(&first))
+        .unwrap_or(0);
     let scene = Scene {
         points,
         view_of,
@@ -213,16 +222,15 @@ fn cluster(points: &[Point], indices: Vec<usize>) -> Cluster {
     }
 }
 
-/// The cluster with the point nearest `target`.
-fn nearest_cluster(points: &[Point], clusters: &[Cluster], target: &Point) -> usize {
-    let distance = |c: &Cluster| {
-        c.indices
-            .iter()
+/// The piece (indices into `points`) with the point nearest `target`.
+fn nearest_piece(points: &[Point], pieces: &[Vec<usize>], target: &Point) -> usize {
+    let distance = |c: &Vec<usize>| {
+        c.iter()
             .map(|&i| (points[i] - target).norm_squared())
             .fold(Real::INFINITY, Real::min)
     };
-    (0..clusters.len())
-        .min_by(|&a, &b| distance(&clusters[a]).total_cmp(&distance(&clusters[b])))
+    (0..pieces.len())
+        .min_by(|&a, &b| distance(&pieces[a]).total_cmp(&distance(&pieces[b])))
         .unwrap_or(0)
 }
 
