@@ -22,8 +22,13 @@ COPY --from=build /src/target/release/graspd /usr/local/bin/graspd
 USER graspd
 WORKDIR /data
 VOLUME /data
+# Listening on every interface of the container, so keys are required (`--auth on`): the
+# server refuses to start until the volume's database holds one. Make it once with
+#   docker run --rm -v graspd-data:/data IMAGE keys create --scopes admin
+# and pass the printed token as `Authorization: Bearer TOKEN`.
 ENV GRASPD_LISTEN=0.0.0.0:8080 \
     GRASPD_DB=/data/graspd.db \
+    GRASPD_AUTH=on \
     GRASPD_LOG_FORMAT=json
 EXPOSE 8080
 # The binary checks itself: no curl in the image.

@@ -16,10 +16,21 @@ info:
 
     Every error answer has the body `{"error": {"code": "...", "message": "..."}}`; `code` is
     stable (see `ErrorCode`), `message` is for people.
+
+    With auth on (`--auth on`, or `auto`, the default, when the server listens off loopback)
+    every route but `/healthz`, `/readyz` and `/openapi.yaml` needs `Authorization: Bearer
+    TOKEN`, a key made by `graspd keys create`. Scopes: `plan` (`/v1/analyze`, `/v1/grasp` with
+    `learn=false`), `learn` (`/v1/grasp` storing), `report` (outcomes), `read` (list, get,
+    export, metrics), `admin` (delete, import, audit; and everything else). 401 with
+    `WWW-Authenticate: Bearer` for a missing, malformed, unknown, revoked or expired token;
+    403 for a missing scope or an `X-Robot-Id` that contradicts the key's robot; 429 with
+    `Retry-After` over the key's rate.
   license:
     name: MIT OR Apache-2.0
 servers:
   - url: http://127.0.0.1:8080
+security:
+  - bearer: []
 paths:
   /v1/grasp:
     post:
@@ -60,12 +71,27 @@ paths:
       requestBody:
         $ref: '#/components/requestBodies/Cloud'
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
         '200':
           description: The grasp, the object it is on, and the stage timings.
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/GraspResponse'
+          links:
+            getStoredEntry:
+              operationId: getExperience
+              parameters:
+                id: '$response.body#/experience_id'
+            reportStoredOutcome:
+              operationId: reportOutcome
+              parameters:
+                id: '$response.body#/experience_id'
         '400':
           $ref: '#/components/responses/BadRequest'
         '408':
@@ -93,6 +119,12 @@ paths:
       requestBody:
         $ref: '#/components/requestBodies/Cloud'
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
         '200':
           description: The object's measures and the stage timings.
           content:
@@ -130,18 +162,35 @@ paths:
           description: Only entries with a larger id; the previous page's `next_after`.
           schema:
             type: integer
+            minimum: -9223372036854775808
+            maximum: 9223372036854775807
         - name: robot_id
           in: query
           description: Only the entries this robot stored.
           schema:
             type: string
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
         '200':
           description: The page.
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ExperiencePage'
+          links:
+            nextPage:
+              operationId: listExperiences
+              parameters:
+                after: '$response.body#/next_after'
+            getListed:
+              operationId: getExperience
+              parameters:
+                id: '$response.body#/experiences/0/id'
         '422':
           $ref: '#/components/responses/Unprocessable'
         '503':
@@ -153,12 +202,27 @@ paths:
       operationId: getExperience
       summary: One entry.
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
         '200':
           description: The entry.
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/Experience'
+          links:
+            reportOnEntry:
+              operationId: reportOutcome
+              parameters:
+                id: '$response.body#/id'
+            deleteEntry:
+              operationId: deleteExperience
+              parameters:
+                id: '$response.body#/id'
         '404':
           $ref: '#/components/responses/NotFound'
         '422':
@@ -169,6 +233,12 @@ paths:
       operationId: deleteExperience
       summary: Delete one entry; lookups no longer find it.
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
         '204':
           description: Deleted.
         '404':
@@ -187,7 +257,9 @@ paths:
         The outcomes give a Beta(2 + successes, 1 + failures) posterior on the probability that
         the grasp holds; an entry whose posterior mean falls under 1/2 (failures outnumbering
         successes by two or more) is passed over by lookups in favour of the next candidate or
-        a fresh search.
+        a fresh search, once its failures came from two reporters (robots bound to keys, or
+        unbound keys) or from an admin: one robot alone cannot pass an entry over. With a
+        key bound to a robot, the report is that robot's.
       requestBody:
         required: true
         content:
@@ -200,6 +272,12 @@ paths:
                 success:
                   type: boolean
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
         '200':
           description: The entry with its new counts.
           content:
@@ -227,6 +305,12 @@ paths:
       operationId: exportExperiences
       summary: The whole table as NDJSON, one entry (as `Experience`, without `reliability`) a line, in id order.
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
         '200':
           description: The entries.
           content:
@@ -251,12 +335,31 @@ paths:
             schema:
               type: string
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
         '200':
           description: What was imported.
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ImportReport'
+          links:
+            getImported:
+              operationId: getExperience
+              parameters:
+                id: '$response.body#/ids/0'
+            reportImported:
+              operationId: reportOutcome
+              parameters:
+                id: '$response.body#/ids/0'
+            deleteImported:
+              operationId: deleteExperience
+              parameters:
+                id: '$response.body#/ids/0'
         '400':
           $ref: '#/components/responses/BadRequest'
         '408':
@@ -271,9 +374,56 @@ paths:
           $ref: '#/components/responses/Internal'
         '503':
           $ref: '#/components/responses/Unavailable'
+  /v1/audit:
+    get:
+      operationId: listAuditEvents
+      summary: A page of the audit trail, oldest first (admin).
+      description: |
+        Deletes (`experience.delete`), imports (`experience.import`), entries passed over by
+        a report (`experience.passed_over`), key creation (`key.create`) and revocation
+        (`key.revoke`): when, which key (null with auth off or from the command line), which
+        robot, on what.
+      parameters:
+        - name: limit
+          in: query
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 1000
+            default: 100
+        - name: after
+          in: query
+          description: Only events with a larger id; the previous page's `next_after`.
+          schema:
+            type: integer
+            minimum: 0
+            maximum: 9223372036854775807
+      responses:
+        '200':
+          description: The page.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/AuditPage'
+          links:
+            nextPage:
+              operationId: listAuditEvents
+              parameters:
+                after: '$response.body#/next_after'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
+        '500':
+          $ref: '#/components/responses/Internal'
   /healthz:
     get:
       operationId: health
+      security: []
       summary: The process answers.
       responses:
         '200':
@@ -285,6 +435,7 @@ paths:
   /readyz:
     get:
       operationId: ready
+      security: []
       summary: The process and its database answer (and, on PostgreSQL, the replica is caught up).
       responses:
         '200':
@@ -326,6 +477,12 @@ paths:
         delay from a commit to its application here in the last catch-up; while not caught
         up, the time since the listener was lost).
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '429':
+          $ref: '#/components/responses/TooManyRequests'
         '200':
           description: The metrics.
           content:
@@ -335,6 +492,7 @@ paths:
   /openapi.yaml:
     get:
       operationId: openapi
+      security: []
       summary: This document.
       responses:
         '200':
@@ -406,6 +564,7 @@ components:
       schema:
         type: integer
         minimum: 1
+        maximum: 9223372036854775807
     hand:
       name: hand
       in: query
@@ -579,7 +738,46 @@ components:
           description: XYZ text, one `x y z [nx ny nz]` per line.
           schema:
             type: string
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+      description: A token of `graspd keys create` (`gsk_<id>_<64 hex digits>`).
   responses:
+    Unauthorized:
+      description: |
+        Auth is on and the token is missing (`missing_token`), not of graspd's shape
+        (`malformed_token`), unknown (`unknown_token`), revoked (`revoked_key`) or expired
+        (`expired_key`).
+      headers:
+        WWW-Authenticate:
+          description: '`Bearer realm="graspd"`, with `error="invalid_token"` for a bad token.'
+          schema:
+            type: string
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    Forbidden:
+      description: |
+        The key lacks the scope the route needs (`missing_scope`), or `X-Robot-Id` names
+        another robot than the one the key is bound to (`robot_mismatch`).
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
+    TooManyRequests:
+      description: The key is over its rate (`rate_limited`).
+      headers:
+        Retry-After:
+          description: Seconds until the key's next request is let through.
+          schema:
+            type: integer
+            minimum: 1
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Error'
     BadRequest:
       description: The body does not parse in the format its content type names (`malformed_cloud`), or could not be received (`body_read_failed`).
       content:
@@ -685,6 +883,7 @@ components:
             - $ref: '#/components/schemas/Vec3'
         points:
           type: array
+          minItems: 1
           items:
             type: array
             items:
@@ -730,6 +929,15 @@ components:
         - viewpoint_behind
         - method_not_allowed
         - internal
+        - missing_token
+        - malformed_token
+        - unknown_token
+        - revoked_key
+        - expired_key
+        - missing_scope
+        - robot_mismatch
+        - rate_limited
+        - key_store_unavailable
     Error:
       type: object
       required: [error]
@@ -1324,6 +1532,13 @@ components:
         failures:
           type: integer
           minimum: 0
+        failure_reporters:
+          description: |
+            Distinct reporters of the failures (a robot a key is bound to, or an unbound key),
+            2 at most; an admin's failure counts 2. The entry is passed over only at 2.
+          type: integer
+          minimum: 0
+          maximum: 2
         descriptor:
           description: The 49 Zernike invariants of the object.
           type: array
@@ -1399,3 +1614,39 @@ components:
           type: array
           items:
             type: integer
+    AuditEvent:
+      type: object
+      required: [id, at, action, key_id, robot_id, target, detail]
+      additionalProperties: false
+      properties:
+        id:
+          type: integer
+          minimum: 1
+        at:
+          description: RFC 3339, UTC, milliseconds.
+          type: string
+        action:
+          type: string
+          enum: [experience.delete, experience.import, experience.passed_over, key.create, key.revoke]
+        key_id:
+          description: The acting key; null with auth off or from the command line.
+          type: [integer, 'null']
+        robot_id:
+          type: [string, 'null']
+        target:
+          description: What was acted on (`experience/12`, `key/3`, `experience` for an import).
+          type: [string, 'null']
+        detail:
+          type: object
+    AuditPage:
+      type: object
+      required: [events, next_after]
+      additionalProperties: false
+      properties:
+        events:
+          type: array
+          items:
+            $ref: '#/components/schemas/AuditEvent'
+        next_after:
+          description: Pass as `after` for the next page; `null` on the last page.
+          type: [integer, 'null']

@@ -62,6 +62,7 @@ fn lookup(c: &mut Criterion) {
             created_at: String::new(),
             successes: 0,
             failures: 0,
+            failure_reporters: 0,
             experience,
         }
     });

@@ -2,6 +2,7 @@
 //! parsed into validated types here, once; errors go to stderr as one line.
 
 mod healthcheck;
+mod keys;
 mod serve;
 
 use std::io::Write;
@@ -38,6 +39,8 @@ enum Command {
     Grasp(GraspArgs),
     /// Run the HTTP service until SIGINT or SIGTERM.
     Serve(serve::ServeArgs),
+    /// Make, list and revoke the API keys of a server's database.
+    Keys(keys::KeysArgs),
     /// Exit 0 when a server answers `GET /healthz` with 200 (the Docker HEALTHCHECK).
     Healthcheck(healthcheck::HealthcheckArgs),
 }
@@ -159,6 +162,7 @@ pub fn run() -> ExitCode {
         Command::Grasp(args) => run_grasp(args).map(Some),
         Command::Serve(args) => serve::run(args).map(|()| None),
         Command::Healthcheck(args) => healthcheck::run(args).map(|()| None),
+        Command::Keys(args) => keys::run(args).map(Some),
     };
     match result {
         Ok(None) => ExitCode::SUCCESS,

@@ -37,4 +37,5 @@ pub mod api;
 pub mod app;
 pub mod service;
 pub mod telemetry;
+pub mod trust;
 pub mod viewer;

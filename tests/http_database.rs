@@ -16,8 +16,9 @@ async fn the_database_is_created_migrated_in_wal_mode_and_survives_a_restart() {
     assert!(path.exists(), "database file created on first start");
     let ready: serde_json::Value = server.get("/readyz").await.json().await.unwrap();
     assert_eq!(
-        ready["migrations"], 3,
-        "the instance and experience tables, and the experience's gripper column"
+        ready["migrations"], 4,
+        "the instance and experience tables, the experience's gripper column, and the keys, \
+         audit events and failure reporters"
     );
 
     let mut connection = SqliteConnectOptions::from_str("sqlite:")

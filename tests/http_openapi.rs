@@ -119,6 +119,12 @@ fn experience_example() -> Value {
         "reliability": {"success_probability": 0.667, "passed_over": false}})
 }
 
+/// An audit event as `GET /v1/audit` shows it.
+fn audit_example() -> Value {
+    serde_json::json!({"id": 1, "at": "2026-12-23T11:00:00.250Z", "action": "experience.delete",
+        "key_id": 2, "robot_id": "arm-1", "target": "experience/7", "detail": {}})
+}
+
 /// A value of each named schema, so that compiling and checking it exercises the schema.
 fn robustness_example() -> Value {
     serde_json::json!({"min_quality": 0.05, "force_closure_kept": true, "displacement": 0.002,
@@ -151,6 +157,8 @@ fn schema_example(name: &str) -> Value {
             serde_json::json!({"experiences": [experience_example()], "next_after": null})
         }
         "ImportReport" => serde_json::json!({"imported": 1, "already_present": 0, "ids": [1]}),
+        "AuditEvent" => audit_example(),
+        "AuditPage" => serde_json::json!({"events": [audit_example()], "next_after": null}),
         "Hand" => {
             serde_json::json!({"kind": "barrett", "position": v3, "orientation": [1.0, 0.0, 0.0, 0.0],
                                       "spread": 0.1, "extension": 0.05, "collision_free": true})
@@ -212,7 +220,8 @@ async fn every_documented_route_is_served_and_its_answers_validate() {
     let server = TestServer::start(|_| {}).await;
     assert_documented("GET", "/healthz", server.get("/healthz").await).await;
     let ready = assert_documented("GET", "/readyz", server.get("/readyz").await).await;
-    assert_eq!(ready["migrations"], 3);
+    // Issue 27 added the fourth (keys, audit events, failure reporters).
+    assert_eq!(ready["migrations"], 4);
 
     let served = server.get("/openapi.yaml").await;
     assert_eq!(served.status(), 200);

@@ -171,7 +171,13 @@ fn refuse_oversized(body: Body, declared: Option<u64>, limit: usize) {
     }
 }
 
+/// Discards the body of a request refused before it was read, on a task of its own.
+pub(super) fn discard_refused(body: Body, limit: usize) {
+    tokio::spawn(discard(body, limit, DISCARD_PATIENCE));
+}
+
 /// Reads and drops `body`, at most `limit` bytes and `patience`.
+
 async fn discard(mut body: Body, limit: usize, patience: Duration) {
     let drain = async {
         let mut seen = 0usize;

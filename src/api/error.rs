@@ -14,6 +14,7 @@ use crate::geometry::CloudError;
 use crate::io::ReadError;
 use crate::planner::PlanError;
 use crate::service::{PoolError, ServiceError};
+use crate::trust::AuthError;
 
 /// Why a request got no regular answer.
 #[derive(Debug, thiserror::Error)]
@@ -57,6 +58,9 @@ pub enum ApiError {
     /// No such route.
     #[error("no route for {0}")]
     NotFound(String),
+    /// The request's key is missing, not valid, lacks the scope, or is over its rate.
+    #[error(transparent)]
+    Auth(#[from] AuthError),
     /// The route exists, the method does not.
     #[error("method {method} not allowed for {path}")]
     MethodNotAllowed { method: String, path: String },
@@ -106,6 +110,17 @@ impl ApiError {
             Self::NotReady(_) => (S::SERVICE_UNAVAILABLE, "not_ready"),
             Self::NotFound(_) => (S::NOT_FOUND, "not_found"),
             Self::MethodNotAllowed { .. } => (S::METHOD_NOT_ALLOWED, "method_not_allowed"),
+            Self::Auth(error) => match error {
+                AuthError::MissingToken => (S::UNAUTHORIZED, "missing_token"),
+                AuthError::MalformedToken => (S::UNAUTHORIZED, "malformed_token"),
+                AuthError::UnknownToken => (S::UNAUTHORIZED, "unknown_token"),
+                AuthError::Revoked(_) => (S::UNAUTHORIZED, "revoked_key"),
+                AuthError::Expired(_) => (S::UNAUTHORIZED, "expired_key"),
+                AuthError::MissingScope { .. } => (S::FORBIDDEN, "missing_scope"),
+                AuthError::RobotMismatch { .. } => (S::FORBIDDEN, "robot_mismatch"),
+                AuthError::RateLimited { .. } => (S::TOO_MANY_REQUESTS, "rate_limited"),
+                AuthError::Unavailable(_) => (S::SERVICE_UNAVAILABLE, "key_store_unavailable"),
+            },
             Self::Service(error) => match error {
                 ServiceError::Read(error) => match error.innermost() {
                     ReadError::Cloud(CloudError::Empty { .. }) => {
@@ -137,6 +152,7 @@ impl ApiError {
                 ServiceError::ExperienceNotFound(_) => (S::NOT_FOUND, "experience_not_found"),
                 ServiceError::Import(_) => (S::UNPROCESSABLE_ENTITY, "invalid_import"),
                 ServiceError::Gripper(_) => (S::UNPROCESSABLE_ENTITY, "invalid_parameter"),
+                ServiceError::Trust(_) => (S::INTERNAL_SERVER_ERROR, "internal"),
                 ServiceError::Store(error) => match error {
                     StoreError::Entry(_) => (S::UNPROCESSABLE_ENTITY, "invalid_import"),
                     StoreError::WriterGone => (S::SERVICE_UNAVAILABLE, "shutting_down"),
@@ -173,20 +189,32 @@ impl IntoResponse for ApiError {
         };
         let mut response = (status, Json(body)).into_response();
         let retry_after = match &self {
-            Self::Service(ServiceError::Pool(PoolError::Busy { retry_after, .. })) => {
-                Some(*retry_after)
-            }
+            Self::Service(ServiceError::Pool(PoolError::Busy { retry_after, .. }))
+            | Self::Auth(AuthError::RateLimited { retry_after, .. }) => Some(*retry_after),
             Self::Service(ServiceError::Store(StoreError::Unavailable(_)))
             | Self::NotReady(ServiceError::Store(StoreError::Unavailable(_))) => {
                 Some(DATABASE_RETRY_AFTER)
             }
             _ => None,
         };
+        let headers = response.headers_mut();
         if let Some(retry_after) = retry_after {
-            let seconds = retry_after.as_secs().max(1);
-            response
-                .headers_mut()
-                .insert(header::RETRY_AFTER, HeaderValue::from(seconds));
+            // Whole seconds (RFC 9110), rounded up: a client that waits this long finds room.
+            let seconds = retry_after.as_secs_f64().ceil().max(1.0) as u64;
+            headers.insert(header::RETRY_AFTER, HeaderValue::from(seconds));
+        }
+        if let Self::Auth(error) = &self
+            && status == StatusCode::UNAUTHORIZED
+        {
+            // RFC 6750: a missing token gets the bare challenge, a bad one says so.
+            let challenge = match error {
+                AuthError::MissingToken => r#"Bearer realm="graspd""#,
+                _ => r#"Bearer realm="graspd", error="invalid_token""#,
+            };
+            headers.insert(
+                header::WWW_AUTHENTICATE,
+                HeaderValue::from_static(challenge),
+            );
         }
         response
     }

@@ -2,6 +2,7 @@
 //! Handlers only unpack the request, call a use case of [`crate::service`] and pack the answer.
 
 mod analyze_response;
+mod authenticate;
 mod cloud_body;
 mod error;
 mod extras;
@@ -31,7 +32,8 @@ pub use routes::Endpoint;
 pub use routes::openapi::OPENAPI_YAML;
 pub use state::AppState;
 
-/// The router of every route, with request metrics and a tracing span per request.
+/// The router of every route, each behind the check of its key, with request metrics and a
+/// tracing span per request.
 pub fn router(state: AppState) -> Router {
     let trace = TraceLayer::new_for_http()
         .on_response(DefaultOnResponse::new().level(Level::INFO))
@@ -42,7 +44,11 @@ pub fn router(state: AppState) -> Router {
     Endpoint::ALL
         .into_iter()
         .fold(Router::new(), |router, endpoint| {
-            router.route(endpoint.path(), endpoint.handler())
+            let handler = endpoint.handler().layer(middleware::from_fn_with_state(
+                (state.clone(), endpoint),
+                authenticate::authenticate,
+            ));
+            router.route(endpoint.path(), handler)
         })
         .fallback(routes::fallback::not_found)
         .method_not_allowed_fallback(routes::fallback::method_not_allowed)

@@ -11,7 +11,10 @@ use axum::http::request::Parts;
 use super::{ApiError, PlanningQuery};
 use crate::geometry::{Plane, Point};
 use crate::grasp::{ContactModel, HandKind, MAX_CANDIDATES};
-use crate::service::{AnalyzeRequest, ExperiencePage, GraspRequest, Include, MAX_PAGE, SceneQuery};
+use crate::service::{
+    AnalyzeRequest, ExperiencePage, GraspRequest, Include, MAX_AUDIT_PAGE, MAX_PAGE, SceneQuery,
+};
+use crate::trust::Principal;
 
 /// The parameters of a query by name, each at most once, each one the route knows.
 struct Params(BTreeMap<String, String>);
@@ -278,15 +281,24 @@ impl PlanningQuery for GraspQuery {
                 .parsed("seed", "an integer from 0 to 2^64-1")?
                 .unwrap_or(defaults.seed),
             learn: params.boolean("learn", defaults.learn)?,
-            robot_id: robot_id(parts)?,
+            robot_id: stamped_robot_id(parts)?,
             include: params.include(true)?,
             scene: params.scene()?,
         }))
     }
 }
 
+/// The robot id to stamp on what the request stores: the authenticated caller's (its key's
+/// robot, or its checked `X-Robot-Id`), else the header's.
+fn stamped_robot_id(parts: &Parts) -> Result<Option<String>, ApiError> {
+    match parts.extensions.get::<Principal>() {
+        Some(caller) => Ok(caller.robot_id.clone()),
+        None => robot_id(parts),
+    }
+}
+
 /// The `X-Robot-Id` header: 1 to 128 visible ASCII characters, when given.
-fn robot_id(parts: &Parts) -> Result<Option<String>, ApiError> {
+pub fn robot_id(parts: &Parts) -> Result<Option<String>, ApiError> {
     let Some(value) = parts.headers.get("x-robot-id") else {
         return Ok(None);
     };
@@ -309,5 +321,30 @@ pub fn experience_page(uri: &Uri) -> Result<ExperiencePage, ApiError> {
         limit: params.count("limit", defaults.limit, MAX_PAGE)?,
         after: params.parsed("after", "an entry id (integer)")?,
         robot_id: params.0.get("robot_id").cloned(),
+    })
+}
+
+/// The validated query of `GET /v1/audit`: `limit` (1..=1000, default 100) and `after`.
+pub fn audit_page(uri: &Uri) -> Result<(Option<i64>, usize), ApiError> {
+    let params = Params::parse(uri, &["limit", "after"])?;
+    let after = params.parsed::<i64>("after", "an event id (integer >= 0)")?;
+    if after.is_some_and(|a| a < 0) {
+        return Err(ApiError::parameter(
+            "after",
+            "expected an event id (integer >= 0)",
+        ));
+    }
+    Ok((after, params.count("limit", 100, MAX_AUDIT_PAGE)?))
+}
+
+/// Whether a `POST /v1/grasp` query asks to store what is planned (`learn`, default true);
+/// a value that is not a boolean counts as storing (the handler refuses it with a 422).
+pub fn grasp_learns(uri: &Uri) -> bool {
+    let Ok(Query(pairs)) = Query::<Vec<(String, String)>>::try_from_uri(uri) else {
+        return true;
+    };
+    !pairs.iter().any(|(name, value)| {
+        let value = value.trim().to_ascii_lowercase();
+        name == "learn" && (value == "false" || value == "0")
     })
 }

@@ -11,7 +11,11 @@ use serde::Deserialize;
 use crate::geometry::Real;
 use crate::gripper::{GripperTable, GripperToml};
 use crate::planner::SIMILARITY_THRESHOLD;
+use crate::service::default_queue;
 use crate::telemetry::LogFormat;
+use crate::trust::AuthMode;
+
+use super::TlsFiles;
 
 /// Default body limit: a binary PLY of 2,000,000 points with normals in single precision
 /// (24 bytes a point, 48 MB), or without normals in double precision, fits with room.
@@ -30,7 +34,9 @@ pub struct ServeConfig {
     pub database: PathBuf,
     /// Planning jobs at once. Default: the number of cores.
     pub workers: usize,
-    /// Requests that may wait for a worker; more get 503 at once. Default 2 × workers.
+    /// Requests that may wait for a worker, at most; more get 503 at once, and so does one
+    /// that could not run within the deadline at the measured service time. Default
+    /// [`default_queue`]: workers × deadline / 0.5 s.
     pub queue: usize,
     /// Longest a planning request may wait and run before its 503. Default 30 s.
     pub deadline: Duration,
@@ -44,22 +50,29 @@ pub struct ServeConfig {
     /// The grippers requests may name: the built-in ones and the config file's
     /// `[grippers.NAME]` tables.
     pub grippers: GripperTable,
+    /// Whether requests need a key. Default `auto`: on unless listening on loopback only.
+    pub auth: AuthMode,
+    /// HTTPS with these files; `None` (the default): plain HTTP.
+    pub tls: Option<TlsFiles>,
 }
 
 impl ServeConfig {
     /// The defaults, listening on `listen` with the database at `database`.
     pub fn new(listen: SocketAddr, database: impl Into<PathBuf>) -> Self {
         let workers = default_workers();
+        let deadline = Duration::from_millis(DEFAULT_DEADLINE_MS);
         Self {
             listen,
             database: database.into(),
             workers,
-            queue: 2 * workers,
-            deadline: Duration::from_millis(DEFAULT_DEADLINE_MS),
+            queue: default_queue(workers, deadline),
+            deadline,
             max_body_bytes: DEFAULT_MAX_BODY_MB << 20,
             log_format: LogFormat::Human,
             similarity: SIMILARITY_THRESHOLD,
             grippers: GripperTable::default(),
+            auth: AuthMode::Auto,
+            tls: None,
         }
     }
 }
@@ -76,7 +89,8 @@ fn default_workers() -> usize {
 
 /// Settings as given by flags and environment (`None` = not given), or by the config file.
 /// The file uses the flags' names: `listen`, `db`, `workers`, `queue`, `deadline_ms`,
-/// `max_body_mb`, `log_format`, `similarity`; and `[grippers.NAME]` tables (file only).
+/// `max_body_mb`, `log_format`, `similarity`, `auth`, `tls_cert`, `tls_key`; and
+/// `[grippers.NAME]` tables (file only).
 #[derive(Debug, Clone, Default, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ConfigLayer {
@@ -89,6 +103,9 @@ pub struct ConfigLayer {
     pub log_format: Option<LogFormat>,
     pub similarity: Option<Real>,
     pub grippers: Option<BTreeMap<String, GripperToml>>,
+    pub auth: Option<AuthMode>,
+    pub tls_cert: Option<PathBuf>,
+    pub tls_key: Option<PathBuf>,
 }
 
 /// Why the settings are not usable.
@@ -105,6 +122,8 @@ pub enum ConfigError {
     Gripper { key: String, message: String },
     #[error("similarity must be a finite number >= 0, got {0}")]
     Similarity(Real),
+    #[error("tls-cert and tls-key go together: {0} is given without the other")]
+    TlsHalf(&'static str),
     #[error("{name} must be at least {min}, got {value}")]
     TooSmall {
         name: &'static str,
@@ -121,8 +140,13 @@ impl ConfigLayer {
             path: shown.clone(),
             source,
         })?;
-        toml::from_str(&text).map_err(|e| ConfigError::Parse {
-            path: shown,
+        Self::from_toml(&text, &shown)
+    }
+
+    /// Parses a config file's text; `shown` names it in errors.
+    pub fn from_toml(text: &str, shown: &str) -> Result<Self, ConfigError> {
+        toml::from_str(text).map_err(|e| ConfigError::Parse {
+            path: shown.to_string(),
             message: e.message().to_string(),
         })
     }
@@ -139,6 +163,9 @@ impl ConfigLayer {
             log_format: self.log_format.or(lower.log_format),
             similarity: self.similarity.or(lower.similarity),
             grippers: self.grippers.or(lower.grippers),
+            auth: self.auth.or(lower.auth),
+            tls_cert: self.tls_cert.or(lower.tls_cert),
+            tls_key: self.tls_key.or(lower.tls_key),
         }
     }
 
@@ -180,16 +207,26 @@ impl ConfigLayer {
                 })?
             }
         };
+        let tls = match (self.tls_cert, self.tls_key) {
+            (Some(cert), Some(key)) => Some(TlsFiles { cert, key }),
+            (None, None) => None,
+            (Some(_), None) => return Err(ConfigError::TlsHalf("tls-cert")),
+            (None, Some(_)) => return Err(ConfigError::TlsHalf("tls-key")),
+        };
         Ok(ServeConfig {
             grippers,
+            tls,
             listen: self.listen.unwrap_or(defaults.listen),
             database: self.db.unwrap_or(defaults.database),
             workers,
-            queue: self.queue.unwrap_or(2 * workers),
+            queue: self
+                .queue
+                .unwrap_or_else(|| default_queue(workers, Duration::from_millis(deadline_ms))),
             deadline: Duration::from_millis(deadline_ms),
             max_body_bytes: max_body_mb << 20,
             log_format: self.log_format.unwrap_or_default(),
             similarity,
+            auth: self.auth.unwrap_or_default(),
         })
     }
 }
@@ -216,14 +253,23 @@ mod tests {
     }
 
     #[test]
-    fn the_queue_defaults_to_twice_the_workers() {
+    fn the_queue_defaults_to_what_the_deadline_absorbs() {
         let config = ConfigLayer {
             workers: Some(4),
             ..Default::default()
         }
         .resolve()
         .unwrap();
-        assert_eq!(config.queue, 8);
+        // 4 workers × 30 s / 0.5 s a job (issue 27: 2 × workers refused what 30 s could serve).
+        assert_eq!(config.queue, 240);
+        let short = ConfigLayer {
+            workers: Some(4),
+            deadline_ms: Some(1_000),
+            ..Default::default()
+        }
+        .resolve()
+        .unwrap();
+        assert_eq!(short.queue, 8);
     }
 
     #[test]

@@ -6,11 +6,14 @@
 mod config;
 mod database;
 mod shutdown_signal;
+mod tls_files;
 
 use std::future::Future;
 use std::net::SocketAddr;
+use std::sync::Arc;
 use std::time::Duration;
 
+use axum_server::tls_rustls::RustlsConfig;
 use tokio::net::TcpListener;
 
 use crate::api::{AppState, router};
@@ -18,10 +21,12 @@ use crate::experience::{Database, ExperienceStore, StoreError};
 use crate::planner::RecallOptions;
 use crate::service::{PoolConfig, Service, WorkerPool};
 use crate::telemetry::Metrics;
+use crate::trust::{Gatekeeper, KeyRing, TrustError, trust_store};
 
 pub use config::{ConfigError, ConfigLayer, DEFAULT_DEADLINE_MS, DEFAULT_MAX_BODY_MB, ServeConfig};
 pub use database::{DatabaseLocation, PostgresError, open_database, open_postgres};
 pub use shutdown_signal::shutdown_signal;
+pub use tls_files::TlsFiles;
 
 /// How long shutdown waits for cancelled planning jobs to stop after the last response.
 const DRAIN_PATIENCE: Duration = Duration::from_secs(10);
@@ -35,6 +40,19 @@ pub enum StartError {
     Postgres { path: String, source: PostgresError },
     #[error("reading the experience table of {path}: {source}")]
     Experience { path: String, source: StoreError },
+    #[error("reading the keys of {path}: {source}")]
+    Keys { path: String, source: TrustError },
+    #[error(
+        "auth is on and {path} holds no usable key: make one with \
+         `graspd keys create --scopes admin --db {path}` (or serve with --auth off on a trusted network)"
+    )]
+    NoKey { path: String },
+    #[error("reading the TLS certificate {cert} and key {key}: {source}")]
+    Tls {
+        cert: String,
+        key: String,
+        source: std::io::Error,
+    },
     #[error("listening on {address}: {source}")]
     Listen {
         address: SocketAddr,
@@ -48,6 +66,8 @@ pub struct Application {
     listener: TcpListener,
     address: SocketAddr,
     state: AppState,
+    /// `Some`: HTTPS.
+    tls: Option<RustlsConfig>,
 }
 
 impl Application {
@@ -77,7 +97,18 @@ impl Application {
                 (Database::Postgres(pool), store)
             }
         };
-        let experience = experience.map_err(|source| StartError::Experience { path, source })?;
+        let tls = match &config.tls {
+            Some(files) => Some(files.load().await.map_err(|source| StartError::Tls {
+                cert: files.cert.display().to_string(),
+                key: files.key.display().to_string(),
+                source,
+            })?),
+            None => None,
+        };
+        let experience = experience.map_err(|source| StartError::Experience {
+            path: path.clone(),
+            source,
+        })?;
         let metrics = Metrics::new();
         let pool_config = PoolConfig {
             workers: config.workers,
@@ -89,7 +120,24 @@ impl Application {
             max_distance: config.similarity,
             ..RecallOptions::default()
         };
-        let service = Service::new(pool, database, experience, recall, metrics)
+        let trust = trust_store(&database);
+        let gatekeeper = match config.auth.required(config.listen) {
+            true => {
+                let ring =
+                    KeyRing::load(trust.clone())
+                        .await
+                        .map_err(|source| StartError::Keys {
+                            path: path.clone(),
+                            source,
+                        })?;
+                if !ring.has_active_key() {
+                    return Err(StartError::NoKey { path });
+                }
+                Gatekeeper::on(Arc::new(ring))
+            }
+            false => Gatekeeper::off(),
+        };
+        let service = Service::new(pool, database, experience, recall, metrics, trust)
             .with_grippers(config.grippers.clone());
         let listener =
             TcpListener::bind(config.listen)
@@ -104,12 +152,14 @@ impl Application {
         })?;
         let state = AppState {
             service,
+            gatekeeper,
             max_body_bytes: config.max_body_bytes,
         };
         Ok(Self {
             listener,
             address,
             state,
+            tls,
         })
     }
 
@@ -133,6 +183,7 @@ impl Application {
             listener,
             address,
             state,
+            tls,
         } = self;
         let config = state.service.pool().config();
         tracing::info!(
@@ -142,12 +193,32 @@ impl Application {
             deadline_ms = config.deadline.as_millis() as u64,
             max_body_bytes = state.max_body_bytes,
             database = state.service.database_kind(),
+            auth = state.gatekeeper.is_on(),
+            tls = tls.is_some(),
             "graspd listening"
         );
         let app = router(state.clone());
-        axum::serve(listener, app)
-            .with_graceful_shutdown(shutdown)
-            .await?;
+        match tls {
+            None => {
+                axum::serve(listener, app)
+                    .with_graceful_shutdown(shutdown)
+                    .await?
+            }
+            Some(tls) => {
+                // The same graceful stop as axum::serve's: no new connections, the requests
+                // in flight finish.
+                let handle = axum_server::Handle::<SocketAddr>::new();
+                let stopper = handle.clone();
+                tokio::spawn(async move {
+                    shutdown.await;
+                    stopper.graceful_shutdown(None);
+                });
+                axum_server::from_tcp_rustls(listener.into_std()?, tls)?
+                    .handle(handle)
+                    .serve(app.into_make_service())
+                    .await?
+            }
+        }
         if !state.service.pool().drain(DRAIN_PATIENCE).await {
             tracing::warn!(
                 "planning jobs still running after {} s; exiting anyway",

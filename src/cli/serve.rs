@@ -8,6 +8,7 @@ use clap::Args;
 
 use crate::app::{Application, ConfigLayer};
 use crate::telemetry::{LogFormat, init_logging};
+use crate::trust::AuthMode;
 
 /// Flags of `graspd serve`; each has a `GRASPD_*` variable and a config-file key, and wins
 /// over both.
@@ -23,7 +24,8 @@ pub struct ServeArgs {
     /// Planning jobs at once [default: number of cores]
     #[arg(long, env = "GRASPD_WORKERS")]
     workers: Option<usize>,
-    /// Requests that may wait for a worker; beyond, 503 at once [default: 2 x workers]
+    /// Requests that may wait for a worker; beyond, or when one could not run within the
+    /// deadline at the measured service time, 503 at once [default: workers x deadline / 0.5 s]
     #[arg(long, env = "GRASPD_QUEUE")]
     queue: Option<usize>,
     /// Deadline of a planning request, milliseconds [default: 30000]
@@ -39,6 +41,16 @@ pub struct ServeArgs {
     /// [default: 0.025]
     #[arg(long, env = "GRASPD_SIMILARITY")]
     similarity: Option<f64>,
+    /// Whether requests need a key (`graspd keys create`): on, off, or auto (on unless
+    /// listening on loopback only) [default: auto]
+    #[arg(long, env = "GRASPD_AUTH")]
+    auth: Option<AuthMode>,
+    /// PEM certificate chain: serve HTTPS (rustls) instead of HTTP; needs --tls-key
+    #[arg(long, env = "GRASPD_TLS_CERT")]
+    tls_cert: Option<PathBuf>,
+    /// PEM private key of --tls-cert
+    #[arg(long, env = "GRASPD_TLS_KEY")]
+    tls_key: Option<PathBuf>,
     /// TOML file with any of the settings above (keys as the flags, with underscores)
     #[arg(long, env = "GRASPD_CONFIG")]
     config: Option<PathBuf>,
@@ -60,6 +72,9 @@ pub fn run(args: ServeArgs) -> Result<(), String> {
         log_format: args.log_format,
         similarity: args.similarity,
         grippers: None,
+        auth: args.auth,
+        tls_cert: args.tls_cert,
+        tls_key: args.tls_key,
     };
     let config = given.over(file).resolve().map_err(|e| e.to_string())?;
     init_logging(config.log_format);

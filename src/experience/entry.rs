@@ -55,6 +55,9 @@ pub struct StoredExperience {
     pub created_at: String,
     pub successes: u32,
     pub failures: u32,
+    /// Distinct reporters of the failures, at most 2 (an admin's failure counts 2).
+    #[serde(default)]
+    pub failure_reporters: u32,
     #[serde(flatten)]
     pub experience: Experience,
 }

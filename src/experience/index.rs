@@ -47,6 +47,7 @@ pub struct Indexed {
     pub experience: Experience,
     successes: AtomicU32,
     failures: AtomicU32,
+    failure_reporters: AtomicU32,
 }
 
 impl Indexed {
@@ -55,14 +56,23 @@ impl Indexed {
             id: stored.id,
             successes: AtomicU32::new(stored.successes),
             failures: AtomicU32::new(stored.failures),
+            failure_reporters: AtomicU32::new(stored.failure_reporters),
             experience: stored.experience,
         }
     }
 
+    fn set(&self, counts: Reliability) {
+        self.successes.store(counts.successes, Ordering::Relaxed);
+        self.failures.store(counts.failures, Ordering::Relaxed);
+        self.failure_reporters
+            .store(counts.failure_reporters, Ordering::Relaxed);
+    }
+
     pub fn reliability(&self) -> Reliability {
-        Reliability::new(
+        Reliability::with_reporters(
             self.successes.load(Ordering::Relaxed),
             self.failures.load(Ordering::Relaxed),
+            self.failure_reporters.load(Ordering::Relaxed),
         )
     }
 }
@@ -179,9 +189,10 @@ impl Inner {
 pub enum Change {
     Insert(Box<StoredExperience>),
     Remove(i64),
+    /// The entry's counts as they are now.
     Outcome {
         id: i64,
-        success: bool,
+        reliability: Reliability,
     },
     /// The entry as the database holds it now: inserted when absent, its outcome counts set
     /// when present (what a replica reads from the shared table's change log).
@@ -248,19 +259,19 @@ impl ExperienceIndex {
             .unwrap_or_else(|poisoned| poisoned.into_inner());
         for change in changes {
             match change {
-                Change::Outcome { id, success } => {
+                Change::Outcome { id, reliability } => {
                     if let Some(e) = inner.entries.get(&id) {
-                        let counter = if success { &e.successes } else { &e.failures };
-                        counter.fetch_add(1, Ordering::Relaxed);
+                        e.set(reliability);
                     }
                 }
                 Change::Insert(stored) => inner.insert(*stored),
                 Change::Remove(id) => inner.remove(id),
                 Change::Current(stored) => match inner.entries.get(&stored.id) {
-                    Some(e) => {
-                        e.successes.store(stored.successes, Ordering::Relaxed);
-                        e.failures.store(stored.failures, Ordering::Relaxed);
-                    }
+                    Some(e) => e.set(Reliability::with_reporters(
+                        stored.successes,
+                        stored.failures,
+                        stored.failure_reporters,
+                    )),
                     None => inner.insert(*stored),
                 },
             }
@@ -289,6 +300,7 @@ mod tests {
             created_at: String::new(),
             successes: 0,
             failures: 0,
+            failure_reporters: 0,
             experience: Experience {
                 descriptor,
                 volume: 1.0,

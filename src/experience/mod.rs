@@ -27,8 +27,9 @@ mod store;
 pub use adapt::{AdaptTarget, RETAINED_QUALITY, acceptance, accepted, adapt};
 pub use entry::{DESCRIPTOR_LEN, EntryError, Experience, StoredExperience};
 pub use index::{Candidate, ExperienceIndex, Indexed};
-pub use reliability::{PRIOR_FAILURES, PRIOR_SUCCESSES, Reliability};
+pub use reliability::{CORROBORATING_REPORTERS, PRIOR_FAILURES, PRIOR_SUCCESSES, Reliability};
 pub use shape_frame::{AXIS_SIGNS, MOMENT_TIE, ShapeFrame};
 pub use store::{
-    Database, ExperienceStore, ImportReport, Inserted, Page, ReplicationStatus, StoreError,
+    Database, ExperienceStore, ImportReport, Inserted, OutcomeCounts, Page, ReplicationStatus,
+    StoreError,
 };

@@ -1,7 +1,10 @@
 //! Use cases of the `/v1/experiences` routes: reading, deleting and exporting entries,
 //! recording the outcomes robots report, and importing another site's export.
 
+use serde_json::json;
+
 use crate::experience::{ImportReport, Page, StoredExperience};
+use crate::trust::{AuditAction, AuditEvent, Principal};
 
 use super::{Service, ServiceError};
 
@@ -55,23 +58,42 @@ impl Service {
             .ok_or(ServiceError::ExperienceNotFound(id))
     }
 
-    pub async fn delete_experience(&self, id: i64) -> Result<(), ServiceError> {
+    /// Deletes entry `id` on `caller`'s word, and records it in the audit trail.
+    pub async fn delete_experience(&self, id: i64, caller: &Principal) -> Result<(), ServiceError> {
         match self.experience.delete(id).await? {
-            true => Ok(()),
+            true => {
+                let event = audit_event(AuditAction::ExperienceDelete, id, caller);
+                self.audit(event).await
+            }
             false => Err(ServiceError::ExperienceNotFound(id)),
         }
     }
 
-    /// Counts a robot's report on entry `id`'s grasp; the entry as it is now.
+    /// Counts `caller`'s report on entry `id`'s grasp; the entry as it is now. An entry this
+    /// report passes over is recorded in the audit trail.
     pub async fn record_outcome(
         &self,
         id: i64,
         success: bool,
+        caller: &Principal,
     ) -> Result<StoredExperience, ServiceError> {
-        self.experience
-            .record_outcome(id, success)
+        let reporter = caller.reporter();
+        let (entry, counts) = self
+            .experience
+            .record_outcome(id, success, &reporter.identity, reporter.admin)
             .await?
-            .ok_or(ServiceError::ExperienceNotFound(id))
+            .ok_or(ServiceError::ExperienceNotFound(id))?;
+        if counts.after.passed_over() && !counts.before.passed_over() {
+            let mut event = audit_event(AuditAction::ExperiencePassedOver, id, caller);
+            event.detail = json!({
+                "successes": counts.after.successes,
+                "failures": counts.after.failures,
+                "failure_reporters": counts.after.failure_reporters,
+                "reporter": reporter.identity,
+            });
+            self.audit(event).await?;
+        }
+        Ok(entry)
     }
 
     /// The next chunk of the export after entry `after`, as NDJSON lines; empty at the end.
@@ -91,45 +113,74 @@ impl Service {
     /// Stores every entry of an NDJSON export that is not here yet, all or nothing. Ids,
     /// when given, are the other site's and are not kept; a given `content_hash` must match
     /// the content.
-    pub async fn import_experiences(&self, body: &[u8]) -> Result<ImportReport, ServiceError> {
-        let text = std::str::from_utf8(body).map_err(|e| ImportError {
-            line: 1 + body[..e.valid_up_to()]
-                .iter()
-                .filter(|&&b| b == b'\n')
-                .count(),
-            message: "not UTF-8".into(),
-        })?;
-        let mut entries = Vec::new();
-        for (i, line) in text.lines().enumerate() {
-            if line.trim().is_empty() {
-                continue;
-            }
-            let located = |message: String| ImportError {
-                line: i + 1,
-                message,
-            };
-            let entry: ImportedEntry =
-                serde_json::from_str(line).map_err(|e| located(e.to_string()))?;
-            let stored = entry.into_stored();
-            stored
-                .experience
-                .validate()
-                .map_err(|e| located(e.to_string()))?;
-            let hash = stored.experience.content_hash();
-            if !stored.content_hash.is_empty() && stored.content_hash != hash {
-                return Err(located(format!(
-                    "content_hash {} does not match the content ({hash})",
-                    stored.content_hash
-                ))
-                .into());
-            }
-            entries.push(StoredExperience {
-                content_hash: hash,
-                ..stored
-            });
-        }
-        Ok(self.experience.import(entries).await?)
+    pub async fn import_experiences(
+        &self,
+        body: &[u8],
+        caller: &Principal,
+    ) -> Result<ImportReport, ServiceError> {
+        let entries = parse_import(body)?;
+        let report = self.experience.import(entries).await?;
+        let mut event = AuditEvent::new(AuditAction::ExperienceImport, "experience");
+        event.key_id = caller.key_id;
+        event.robot_id = caller.robot_id.clone();
+        event.detail = json!({
+            "imported": report.imported,
+            "already_present": report.already_present,
+            "first_id": report.ids.first(),
+            "last_id": report.ids.last(),
+        });
+        self.audit(event).await?;
+        Ok(report)
     }
+}
+
+/// The entries of an NDJSON export (blank lines skipped), each validated and its content
+/// hash checked when given; the first bad line is the error.
+pub fn parse_import(body: &[u8]) -> Result<Vec<StoredExperience>, ImportError> {
+    let text = std::str::from_utf8(body).map_err(|e| ImportError {
+        line: 1 + body[..e.valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count(),
+        message: "not UTF-8".into(),
+    })?;
+    let mut entries = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let located = |message: String| ImportError {
+            line: i + 1,
+            message,
+        };
+        let entry: ImportedEntry =
+            serde_json::from_str(line).map_err(|e| located(e.to_string()))?;
+        let stored = entry.into_stored();
+        stored
+            .experience
+            .validate()
+            .map_err(|e| located(e.to_string()))?;
+        let hash = stored.experience.content_hash();
+        if !stored.content_hash.is_empty() && stored.content_hash != hash {
+            return Err(located(format!(
+                "content_hash {} does not match the content ({hash})",
+                stored.content_hash
+            )));
+        }
+        entries.push(StoredExperience {
+            content_hash: hash,
+            ..stored
+        });
+    }
+    Ok(entries)
+}
+
+/// An event about entry `id` by `caller`.
+fn audit_event(action: AuditAction, id: i64, caller: &Principal) -> AuditEvent {
+    let mut event = AuditEvent::new(action, format!("experience/{id}"));
+    event.key_id = caller.key_id;
+    event.robot_id = caller.robot_id.clone();
+    event
 }
 
 /// An export line: an entry, with the table's fields optional (the other site's `id` and
@@ -159,6 +210,12 @@ impl ImportedEntry {
             created_at: self.created_at.unwrap_or_default(),
             successes: self.successes,
             failures: self.failures,
+            // The other site's failures were judged there; an admin imports them.
+            failure_reporters: if self.failures > 0 {
+                crate::experience::CORROBORATING_REPORTERS
+            } else {
+                0
+            },
             experience: self.experience,
         }
     }

@@ -1,8 +1,10 @@
 //! The use cases behind the HTTP routes: analyse an object, plan a grasp (consulting and
 //! filling the experience table), manage the table's entries, tell whether the service is
-//! ready. Everything here is free of HTTP; planning runs on the bounded [`WorkerPool`].
+//! ready, read the audit trail. Everything here is free of HTTP; planning runs on the
+//! bounded [`WorkerPool`].
 
 mod analyze_object;
+mod audit;
 mod experiences;
 mod plan_grasp;
 mod readiness;
@@ -16,14 +18,18 @@ use crate::experience::{Database, ExperienceStore};
 use crate::gripper::GripperTable;
 use crate::planner::RecallOptions;
 use crate::telemetry::Metrics;
+use crate::trust::TrustStore;
 
 pub use analyze_object::AnalyzeRequest;
-pub use experiences::{ExperiencePage, ImportError, MAX_PAGE};
+pub use audit::MAX_AUDIT_PAGE;
+pub use experiences::{ExperiencePage, ImportError, MAX_PAGE, parse_import};
 pub use plan_grasp::{GraspRequest, Planned};
 pub use readiness::Readiness;
 pub use scene_query::{SceneQuery, read_views_body};
 pub use service_error::ServiceError;
-pub use worker_pool::{Admission, PoolConfig, PoolError, RETRY_AFTER, WorkerPool};
+pub use worker_pool::{
+    ASSUMED_SERVICE_TIME, Admission, PoolConfig, PoolError, RETRY_AFTER, WorkerPool, default_queue,
+};
 
 /// What an answer may add (the `include` list of the HTTP contract).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -48,6 +54,7 @@ pub struct Service {
     recall: RecallOptions,
     metrics: Arc<Metrics>,
     grippers: Arc<GripperTable>,
+    trust: Arc<dyn TrustStore>,
 }
 
 impl Service {
@@ -57,6 +64,7 @@ impl Service {
         experience: ExperienceStore,
         recall: RecallOptions,
         metrics: Arc<Metrics>,
+        trust: Arc<dyn TrustStore>,
     ) -> Self {
         Self {
             pool,
@@ -65,6 +73,7 @@ impl Service {
             recall,
             metrics,
             grippers: Arc::new(GripperTable::default()),
+            trust,
         }
     }
 

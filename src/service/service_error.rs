@@ -4,6 +4,7 @@ use crate::experience::StoreError;
 use crate::gripper::ChoiceError;
 use crate::io::ReadError;
 use crate::planner::PlanError;
+use crate::trust::TrustError;
 
 use super::{ImportError, PoolError};
 
@@ -35,4 +36,7 @@ pub enum ServiceError {
     /// An import line that is not an entry.
     #[error("import: {0}")]
     Import(#[from] ImportError),
+    /// The key store or the audit trail did not answer.
+    #[error("trust: {0}")]
+    Trust(#[from] TrustError),
 }

@@ -7,12 +7,19 @@
 //! tokio's blocking pool. A job keeps both permits until its closure really returns, so the
 //! pool's accounting never counts a thread as free while it still computes.
 //!
+//! Admission also looks ahead: a request that would have to wait for a worker is refused at
+//! once when the jobs ahead of it, at the measured service time, leave no time to run it
+//! within its deadline (docs/method.md, "Trust": the queue sizing rule). Its `Retry-After`
+//! is the expected wait. So the queue's length adapts to what the deadline can absorb, and
+//! `queue` is only a hard cap on memory.
+//!
 //! A request's deadline covers its wait for a worker and its work. When it passes, or when
 //! the request's future is dropped (the client went away), the job's [`Cancel`] flag is set;
 //! the planner polls it between stages and inside the triplet loop and returns early.
 
 use std::sync::Arc;
-use std::time::Duration;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant};
 
 use tokio::sync::{OwnedSemaphorePermit, Semaphore, TryAcquireError};
 use tracing::Instrument;
@@ -20,8 +27,24 @@ use tracing::Instrument;
 use crate::planner::Cancel;
 use crate::telemetry::{Metrics, Rejection};
 
-/// The `Retry-After` a busy server suggests: one typical plan's time.
+/// The `Retry-After` a busy server suggests at least (whole seconds in the header).
 pub const RETRY_AFTER: Duration = Duration::from_secs(1);
+
+/// The service time assumed before any job has been measured (a plan of a few thousand
+/// points on one core), and the unit of the default queue: `workers × deadline / this`.
+pub const ASSUMED_SERVICE_TIME: Duration = Duration::from_millis(500);
+
+/// Weight of the latest job in the service-time average.
+const SERVICE_TIME_WEIGHT: f64 = 0.2;
+
+/// The default hard cap on waiting requests: as many as `workers` can serve within
+/// `deadline` at [`ASSUMED_SERVICE_TIME`] each (at least 2 × workers).
+pub fn default_queue(workers: usize, deadline: Duration) -> usize {
+    let per_worker = deadline.as_secs_f64() / ASSUMED_SERVICE_TIME.as_secs_f64();
+    (workers as f64 * per_worker)
+        .floor()
+        .max(2.0 * workers as f64) as usize
+}
 
 /// Size and deadline of a [`WorkerPool`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -61,6 +84,8 @@ pub struct WorkerPool {
     workers: Arc<Semaphore>,
     config: PoolConfig,
     metrics: Arc<Metrics>,
+    /// Moving average of a job's run time, microseconds.
+    service_us: Arc<AtomicU64>,
 }
 
 /// A request's place in the pool, taken before its body is read (so a busy server reads no
@@ -82,7 +107,30 @@ impl WorkerPool {
             workers: Arc::new(Semaphore::new(workers)),
             config,
             metrics,
+            service_us: Arc::new(AtomicU64::new(ASSUMED_SERVICE_TIME.as_micros() as u64)),
         }
+    }
+
+    /// The measured time one job takes (moving average), or the assumed one before any.
+    pub fn service_time(&self) -> Duration {
+        Duration::from_micros(self.service_us.load(Ordering::Relaxed))
+    }
+
+    fn record_service_time(&self, took: Duration) {
+        let old = self.service_us.load(Ordering::Relaxed) as f64;
+        let new = old + SERVICE_TIME_WEIGHT * (took.as_micros() as f64 - old);
+        self.service_us
+            .store(new.max(1.0) as u64, Ordering::Relaxed);
+    }
+
+    /// How long a request admitted now would wait for a worker: the requests ahead of it
+    /// beyond the workers, shared by the workers, at the measured service time.
+    fn expected_wait(&self) -> Duration {
+        let capacity = self.config.workers + self.config.queue;
+        let in_flight = capacity - self.admission.available_permits().min(capacity);
+        let ahead = (in_flight + 1).saturating_sub(self.config.workers);
+        self.service_time()
+            .mul_f64(ahead as f64 / self.config.workers as f64)
     }
 
     /// The pool's size and deadline.
@@ -90,8 +138,18 @@ impl WorkerPool {
         self.config
     }
 
-    /// Takes a place for one request, or says at once that there is none.
+    /// Takes a place for one request, or says at once that there is none: the queue is full,
+    /// or the request would wait so long that it could not run within its deadline.
     pub fn admit(&self) -> Result<Admission, PoolError> {
+        let wait = self.expected_wait();
+        let busy = || PoolError::Busy {
+            capacity: self.config.workers + self.config.queue,
+            retry_after: wait.max(RETRY_AFTER),
+        };
+        if !wait.is_zero() && wait + self.service_time() > self.config.deadline {
+            self.metrics.record_rejection(Rejection::Busy);
+            return Err(busy());
+        }
         match Arc::clone(&self.admission).try_acquire_owned() {
             Ok(permit) => Ok(Admission {
                 permit,
@@ -99,10 +157,7 @@ impl WorkerPool {
             }),
             Err(TryAcquireError::NoPermits) => {
                 self.metrics.record_rejection(Rejection::Busy);
-                Err(PoolError::Busy {
-                    capacity: self.config.workers + self.config.queue,
-                    retry_after: RETRY_AFTER,
-                })
+                Err(busy())
             }
             Err(TryAcquireError::Closed) => Err(PoolError::Closed),
         }
@@ -152,7 +207,13 @@ impl Admission {
                     // Both permits live as long as the computation, not the request.
                     let _permits = (admission, worker, running);
                     let _entered = span.enter();
-                    job(&cancel)
+                    let started = Instant::now();
+                    let result = job(&cancel);
+                    // A cancelled job stopped early: its time says nothing of the service time.
+                    if !cancel.is_cancelled() {
+                        pool.record_service_time(started.elapsed());
+                    }
+                    result
                 });
                 task.await.map_err(|_| PoolError::JobPanicked)
             }
@@ -211,8 +272,7 @@ impl Drop for RequestWatch {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::sync::atomic::{AtomicBool, Ordering};
-    use std::time::Instant;
+    use std::sync::atomic::AtomicBool;
 
     fn pool(workers: usize, queue: usize, deadline_ms: u64) -> WorkerPool {
         let config = PoolConfig {
@@ -247,6 +307,36 @@ mod tests {
         assert!(started.elapsed() < Duration::from_millis(10));
         drop((a, b));
         assert!(pool.admit().is_ok());
+    }
+
+    #[tokio::test]
+    async fn a_request_that_could_not_run_within_the_deadline_is_refused_with_the_expected_wait() {
+        // One worker, room for 10 waiting, 2.5 s deadline, 0.9 s a job: the first runs, the
+        // second would wait 0.9 s (1.8 s in all), the third would wait 1.8 s and end at 2.7 s.
+        let pool = pool(1, 10, 2_500);
+        for _ in 0..60 {
+            pool.record_service_time(Duration::from_millis(900));
+        }
+        let held = [pool.admit().unwrap(), pool.admit().unwrap()];
+        match pool.admit() {
+            Err(PoolError::Busy { retry_after, .. }) => {
+                let expected = 2.0 * pool.service_time().as_secs_f64();
+                assert!(
+                    (retry_after.as_secs_f64() - expected).abs() < 1e-3,
+                    "{retry_after:?}"
+                );
+                assert!((expected - 1.8).abs() < 1e-3);
+            }
+            other => panic!("{other:?}"),
+        }
+        drop(held);
+        assert!(pool.admit().is_ok());
+    }
+
+    #[test]
+    fn the_default_queue_is_what_the_deadline_absorbs_at_the_assumed_service_time() {
+        assert_eq!(default_queue(2, Duration::from_secs(30)), 120);
+        assert_eq!(default_queue(4, Duration::from_millis(100)), 8);
     }
 
     #[tokio::test]

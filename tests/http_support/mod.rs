@@ -25,10 +25,15 @@ impl TestServer {
     /// Starts a server on a free loopback port with a fresh database; `configure` may change
     /// the settings (workers, queue, deadline, body limit).
     pub async fn start(configure: impl FnOnce(&mut ServeConfig)) -> Self {
+        Self::start_in(tempfile::tempdir().expect("temporary directory"), configure).await
+    }
+
+    /// As [`TestServer::start`], with the database `graspd.db` in `dir` (which may hold one
+    /// already, with keys in it).
+    pub async fn start_in(dir: TempDir, configure: impl FnOnce(&mut ServeConfig)) -> Self {
         if std::env::var_os("RUST_LOG").is_some() {
             graspd::telemetry::init_logging(graspd::telemetry::LogFormat::Human);
         }
-        let dir = tempfile::tempdir().expect("temporary directory");
         let mut config = ServeConfig::new(
             SocketAddr::from(([127, 0, 0, 1], 0)),
             dir.path().join("graspd.db"),

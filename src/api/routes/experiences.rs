@@ -2,7 +2,7 @@
 
 use axum::Json;
 use axum::body::Body;
-use axum::extract::{Path, Request, State};
+use axum::extract::{Extension, Path, Request, State};
 use axum::http::{StatusCode, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::{Deserialize, Serialize};
@@ -11,6 +11,7 @@ use crate::api::query_params::experience_page;
 use crate::api::{ApiError, AppState, read_data_body};
 use crate::experience::{ImportReport, Page, Reliability, StoredExperience};
 use crate::geometry::Real;
+use crate::trust::Principal;
 
 /// An entry as the API shows it: what is stored, and how its outcomes weigh it.
 #[derive(Debug, Clone, Serialize)]
@@ -31,7 +32,8 @@ pub struct ReliabilityJson {
 
 impl From<StoredExperience> for ExperienceJson {
     fn from(entry: StoredExperience) -> Self {
-        let r = Reliability::new(entry.successes, entry.failures);
+        let r =
+            Reliability::with_reporters(entry.successes, entry.failures, entry.failure_reporters);
         Self {
             entry,
             reliability: ReliabilityJson {
@@ -92,15 +94,17 @@ pub async fn get(
 
 pub async fn delete(
     State(state): State<AppState>,
+    Extension(caller): Extension<Principal>,
     Path(id): Path<String>,
 ) -> Result<StatusCode, ApiError> {
     let id = entry_id(&id)?;
-    state.service.delete_experience(id).await?;
+    state.service.delete_experience(id, &caller).await?;
     Ok(StatusCode::NO_CONTENT)
 }
 
 pub async fn outcome(
     State(state): State<AppState>,
+    Extension(caller): Extension<Principal>,
     Path(id): Path<String>,
     request: Request,
 ) -> Result<Json<ExperienceJson>, ApiError> {
@@ -111,7 +115,7 @@ pub async fn outcome(
     Ok(Json(
         state
             .service
-            .record_outcome(id, outcome.success)
+            .record_outcome(id, outcome.success, &caller)
             .await?
             .into(),
     ))
@@ -142,6 +146,7 @@ pub async fn export(State(state): State<AppState>) -> Response {
 
 pub async fn import(
     State(state): State<AppState>,
+    Extension(caller): Extension<Principal>,
     request: Request,
 ) -> Result<Json<ImportReport>, ApiError> {
     let ndjson = [
@@ -150,5 +155,7 @@ pub async fn import(
         "application/json",
     ];
     let body = read_data_body(request, &state, &ndjson).await?;
-    Ok(Json(state.service.import_experiences(&body).await?))
+    Ok(Json(
+        state.service.import_experiences(&body, &caller).await?,
+    ))
 }

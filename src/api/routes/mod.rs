@@ -3,6 +3,7 @@
 //! it with `openapi.yaml` both ways.
 
 mod analyze;
+mod audit;
 mod experiences;
 pub mod fallback;
 mod grasp;
@@ -11,9 +12,12 @@ mod metrics;
 pub mod openapi;
 mod viewer;
 
+use axum::http::Uri;
 use axum::routing::{MethodRouter, delete, get, post};
 
 use super::AppState;
+use super::query_params::grasp_learns;
+use crate::trust::Scope;
 
 /// Every route the service serves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,11 +36,12 @@ pub enum Endpoint {
     OpenApi,
     Viewer,
     ViewerAsset,
+    Audit,
 }
 
 impl Endpoint {
     /// All routes, in the order of the document.
-    pub const ALL: [Endpoint; 14] = [
+    pub const ALL: [Endpoint; 15] = [
         Self::Grasp,
         Self::Analyze,
         Self::Experiences,
@@ -51,6 +56,7 @@ impl Endpoint {
         Self::OpenApi,
         Self::Viewer,
         Self::ViewerAsset,
+        Self::Audit,
     ];
 
     /// The HTTP method, upper case.
@@ -68,7 +74,8 @@ impl Endpoint {
             | Self::Metrics
             | Self::OpenApi
             | Self::Viewer
-            | Self::ViewerAsset => "GET",
+            | Self::ViewerAsset
+            | Self::Audit => "GET",
         }
     }
 
@@ -88,6 +95,22 @@ impl Endpoint {
             Self::OpenApi => "/openapi.yaml",
             Self::Viewer => "/viewer",
             Self::ViewerAsset => "/viewer/assets/{name}",
+            Self::Audit => "/v1/audit",
+        }
+    }
+
+    /// The scope a request to this route needs (docs/method.md, "Trust"); `None`: open to
+    /// all. `POST /v1/grasp` needs `learn` unless its query says `learn=false`.
+    pub fn scope(self, uri: &Uri) -> Option<Scope> {
+        match self {
+            Self::Grasp if grasp_learns(uri) => Some(Scope::Learn),
+            Self::Grasp | Self::Analyze => Some(Scope::Plan),
+            Self::ExperienceOutcome => Some(Scope::Report),
+            Self::Experiences | Self::ExperienceGet | Self::ExperiencesExport | Self::Metrics => {
+                Some(Scope::Read)
+            }
+            Self::ExperienceDelete | Self::ExperiencesImport | Self::Audit => Some(Scope::Admin),
+            Self::Healthz | Self::Readyz | Self::OpenApi | Self::Viewer | Self::ViewerAsset => None,
         }
     }
 
@@ -108,6 +131,7 @@ impl Endpoint {
             Self::OpenApi => get(openapi::openapi),
             Self::Viewer => get(viewer::page),
             Self::ViewerAsset => get(viewer::asset),
+            Self::Audit => get(audit::audit),
         }
     }
 }

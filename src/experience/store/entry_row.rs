@@ -17,7 +17,7 @@ macro_rules! select_entries {
         concat!(
             "SELECT id, content_hash, descriptor, volume, center_of_mass, principal_axes, ",
             "contacts, quality, mu, planned_as, robot_id, created_at, successes, failures, ",
-            "gripper ",
+            "failure_reporters, gripper ",
             "FROM experience ",
             $rest
         )
@@ -108,6 +108,7 @@ pub(super) fn from_row(row: &impl EntryRow) -> Result<StoredExperience, StoreErr
         created_at: row.text("created_at")?,
         successes: count(row, id, "successes")?,
         failures: count(row, id, "failures")?,
+        failure_reporters: count(row, id, "failure_reporters")?,
         experience: Experience {
             descriptor,
             volume: row.real("volume")?,

@@ -29,6 +29,7 @@ use writer::{Command, run_writer};
 
 pub use database::Database;
 pub use replication::ReplicationStatus;
+pub use writer::OutcomeCounts;
 
 /// Why a store operation failed.
 #[derive(Debug, thiserror::Error)]
@@ -208,18 +209,28 @@ impl ExperienceStore {
         self.ask(|reply| Command::Delete { id, reply }).await
     }
 
-    /// Counts one reported outcome; the updated entry, or `None` when there is none.
+    /// Counts one outcome `reporter` reports (an admin's failures corroborate at once); the
+    /// updated entry and its counts before and after, or `None` when there is no such entry.
     pub async fn record_outcome(
         &self,
         id: i64,
         success: bool,
-    ) -> Result<Option<StoredExperience>, StoreError> {
-        let found = self
-            .ask(|reply| Command::Outcome { id, success, reply })
+        reporter: &str,
+        admin: bool,
+    ) -> Result<Option<(StoredExperience, OutcomeCounts)>, StoreError> {
+        let reporter = reporter.to_string();
+        let counts = self
+            .ask(|reply| Command::Outcome {
+                id,
+                success,
+                reporter,
+                admin,
+                reply,
+            })
             .await?;
-        match found {
-            true => self.get(id).await,
-            false => Ok(None),
+        match counts {
+            Some(counts) => Ok(self.get(id).await?.map(|entry| (entry, counts))),
+            None => Ok(None),
         }
     }
 

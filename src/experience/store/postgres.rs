@@ -16,7 +16,7 @@ use sqlx::{PgPool, Postgres, Transaction};
 
 use super::entry_row::{descriptor_blob, from_row, json_text, select_entries};
 use super::replication::Replication;
-use super::writer::{Answer, Command, WriteBatch};
+use super::writer::{Answer, Command, OutcomeCounts, WriteBatch};
 use super::{ImportReport, Inserted, Page, StoreError};
 use crate::experience::{Experience, StoredExperience};
 
@@ -144,21 +144,70 @@ async fn write(pool: &PgPool, batch: &[Command]) -> Result<Vec<Answer>, StoreErr
                 let done = query.execute(&mut *tx).await.map_err(store_error)?;
                 Answer::Found(done.rows_affected() > 0)
             }
-            Command::Outcome { id, success, .. } => {
-                let query = sqlx::query(
-                    "UPDATE experience SET successes = successes + $1, \
-                     failures = failures + 1 - $1 WHERE id = $2",
-                )
-                .bind(*success as i64)
-                .bind(id);
-                let done = query.execute(&mut *tx).await.map_err(store_error)?;
-                Answer::Found(done.rows_affected() > 0)
-            }
+            Command::Outcome {
+                id,
+                success,
+                reporter,
+                admin,
+                ..
+            } => Answer::Counted(outcome(&mut tx, *id, *success, reporter, *admin).await?),
         };
         answers.push(answer);
     }
     tx.commit().await.map_err(store_error)?;
     Ok(answers)
+}
+
+/// Counts one outcome `reporter` reports on entry `id`, as the SQLite store does
+/// (docs/method.md, "Trust"); `None` when there is no such entry. Under the change lock, so
+/// two replicas' reports on one entry are counted one after the other.
+async fn outcome(
+    tx: &mut Transaction<'_, Postgres>,
+    id: i64,
+    success: bool,
+    reporter: &str,
+    admin: bool,
+) -> Result<Option<OutcomeCounts>, StoreError> {
+    let counted: Option<(i64, i64, i64)> = sqlx::query_as(
+        "UPDATE experience SET successes = successes + $1, failures = failures + 1 - $1 \
+         WHERE id = $2 RETURNING successes, failures, failure_reporters",
+    )
+    .bind(success as i64)
+    .bind(id)
+    .fetch_optional(&mut **tx)
+    .await
+    .map_err(store_error)?;
+    let Some((successes, failures, reporters_before)) = counted else {
+        return Ok(None);
+    };
+    let first = !success
+        && sqlx::query(
+            "INSERT INTO outcome_failure (experience_id, reporter) VALUES ($1, $2) \
+             ON CONFLICT DO NOTHING",
+        )
+        .bind(id)
+        .bind(reporter)
+        .execute(&mut **tx)
+        .await
+        .map_err(store_error)?
+        .rows_affected()
+            > 0;
+    let counts = OutcomeCounts::counted(
+        (successes, failures),
+        reporters_before,
+        success,
+        admin,
+        first,
+    );
+    if i64::from(counts.after.failure_reporters) != reporters_before {
+        sqlx::query("UPDATE experience SET failure_reporters = $1 WHERE id = $2")
+            .bind(i64::from(counts.after.failure_reporters))
+            .bind(id)
+            .execute(&mut **tx)
+            .await
+            .map_err(store_error)?;
+    }
+    Ok(Some(counts))
 }
 
 /// Inserts one entry unless its content is there (stored by any replica); `imported`
@@ -174,10 +223,10 @@ async fn insert(
     let id: Option<i64> = sqlx::query_scalar(
         "INSERT INTO experience (content_hash, descriptor, volume, center_of_mass, \
          principal_axes, contacts, quality, mu, planned_as, robot_id, created_at, successes, \
-         failures, gripper) \
+         failures, failure_reporters, gripper) \
          VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, coalesce($11, \
                  to_char(clock_timestamp() AT TIME ZONE 'UTC', 'YYYY-MM-DD\"T\"HH24:MI:SS.MS\"Z\"')), \
-                 $12, $13, $14) \
+                 $12, $13, $14, $15) \
          ON CONFLICT (content_hash) DO NOTHING RETURNING id",
     )
         .bind(&hash)
@@ -197,6 +246,7 @@ async fn insert(
         )
         .bind(imported.map_or(0, |e| i64::from(e.successes)))
         .bind(imported.map_or(0, |e| i64::from(e.failures)))
+        .bind(imported.map_or(0, |e| i64::from(e.failure_reporters)))
         .bind(&experience.gripper)
         .fetch_optional(&mut **tx)
         .await

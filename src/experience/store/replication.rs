@@ -110,7 +110,8 @@ impl Replication {
                         extract(epoch FROM clock_timestamp() - c.committed_at)::float8 AS delay, \
                         e.id, e.content_hash, e.descriptor, e.volume, e.center_of_mass, \
                         e.principal_axes, e.contacts, e.quality, e.mu, e.planned_as, \
-                        e.robot_id, e.created_at, e.successes, e.failures, e.gripper \
+                        e.robot_id, e.created_at, e.successes, e.failures, e.failure_reporters, \
+                        e.gripper \
                  FROM experience_change c LEFT JOIN experience e ON e.id = c.entry_id \
                  WHERE c.seq > $1 ORDER BY c.seq LIMIT $2",
             )

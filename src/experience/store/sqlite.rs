@@ -9,7 +9,7 @@ use std::sync::Arc;
 use sqlx::{Sqlite, SqlitePool, Transaction};
 
 use super::entry_row::{descriptor_blob, from_row, json_text, select_entries};
-use super::writer::{Answer, Command, WriteBatch};
+use super::writer::{Answer, Command, OutcomeCounts, WriteBatch};
 use super::{ImportReport, Inserted, Page, StoreError};
 use crate::experience::index::Change;
 use crate::experience::{Experience, ExperienceIndex, StoredExperience};
@@ -111,25 +111,73 @@ async fn write(
                 changes.extend(done.then_some(Change::Remove(*id)));
                 Answer::Found(done)
             }
-            Command::Outcome { id, success, .. } => {
-                let query = sqlx::query(
-                    "UPDATE experience SET successes = successes + ?1, \
-                     failures = failures + 1 - ?1 WHERE id = ?2",
-                )
-                .bind(*success as i64)
-                .bind(id);
-                let done = query.execute(&mut *tx).await?.rows_affected() > 0;
-                changes.extend(done.then_some(Change::Outcome {
+            Command::Outcome {
+                id,
+                success,
+                reporter,
+                admin,
+                ..
+            } => {
+                let counts = outcome(&mut tx, *id, *success, reporter, *admin).await?;
+                changes.extend(counts.map(|c| Change::Outcome {
                     id: *id,
-                    success: *success,
+                    reliability: c.after,
                 }));
-                Answer::Found(done)
+                Answer::Counted(counts)
             }
         };
         answers.push(answer);
     }
     tx.commit().await?;
     Ok((answers, changes))
+}
+
+/// Counts one outcome `reporter` reports on entry `id` (docs/method.md, "Trust"); `None`
+/// when there is no such entry.
+async fn outcome(
+    tx: &mut Transaction<'_, Sqlite>,
+    id: i64,
+    success: bool,
+    reporter: &str,
+    admin: bool,
+) -> Result<Option<OutcomeCounts>, StoreError> {
+    let counted: Option<(i64, i64, i64)> = sqlx::query_as(
+        "UPDATE experience SET successes = successes + ?1, failures = failures + 1 - ?1 \
+         WHERE id = ?2 RETURNING successes, failures, failure_reporters",
+    )
+    .bind(success as i64)
+    .bind(id)
+    .fetch_optional(&mut **tx)
+    .await?;
+    let Some((successes, failures, reporters_before)) = counted else {
+        return Ok(None);
+    };
+    let first = !success
+        && sqlx::query(
+            "INSERT INTO outcome_failure (experience_id, reporter) VALUES (?, ?) \
+             ON CONFLICT DO NOTHING",
+        )
+        .bind(id)
+        .bind(reporter)
+        .execute(&mut **tx)
+        .await?
+        .rows_affected()
+            > 0;
+    let counts = OutcomeCounts::counted(
+        (successes, failures),
+        reporters_before,
+        success,
+        admin,
+        first,
+    );
+    if i64::from(counts.after.failure_reporters) != reporters_before {
+        sqlx::query("UPDATE experience SET failure_reporters = ? WHERE id = ?")
+            .bind(i64::from(counts.after.failure_reporters))
+            .bind(id)
+            .execute(&mut **tx)
+            .await?;
+    }
+    Ok(Some(counts))
 }
 
 /// Inserts one entry unless its content is there; `imported` carries an imported entry's
@@ -144,9 +192,9 @@ async fn insert(
     let row: Option<(i64, String)> = sqlx::query_as(
         "INSERT INTO experience (content_hash, descriptor, volume, center_of_mass, \
          principal_axes, contacts, quality, mu, planned_as, robot_id, created_at, successes, \
-         failures, gripper) \
+         failures, failure_reporters, gripper) \
          VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, \
-                 coalesce(?, strftime('%Y-%m-%dT%H:%M:%fZ', 'now')), ?, ?, ?) \
+                 coalesce(?, strftime('%Y-%m-%dT%H:%M:%fZ', 'now')), ?, ?, ?, ?) \
          ON CONFLICT (content_hash) DO NOTHING RETURNING id, created_at",
     )
     .bind(&hash)
@@ -166,6 +214,7 @@ async fn insert(
     )
     .bind(imported.map_or(0, |e| e.successes))
     .bind(imported.map_or(0, |e| e.failures))
+    .bind(imported.map_or(0, |e| e.failure_reporters))
     .bind(&experience.gripper)
     .fetch_optional(&mut **tx)
     .await?;
@@ -178,6 +227,7 @@ async fn insert(
                 created_at,
                 successes: imported.map_or(0, |e| e.successes),
                 failures: imported.map_or(0, |e| e.failures),
+                failure_reporters: imported.map_or(0, |e| e.failure_reporters),
                 experience: experience.clone(),
             };
             Ok((Inserted { id, created: true }, Some(stored)))

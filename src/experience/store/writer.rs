@@ -11,7 +11,7 @@ use std::future::Future;
 use tokio::sync::{mpsc, oneshot};
 
 use super::{ImportReport, Inserted, StoreError};
-use crate::experience::{Experience, StoredExperience};
+use crate::experience::{CORROBORATING_REPORTERS, Experience, Reliability, StoredExperience};
 
 /// Changes written in one transaction, at most.
 const BATCH: usize = 64;
@@ -37,8 +37,54 @@ pub(super) enum Command {
     Outcome {
         id: i64,
         success: bool,
-        reply: Reply<bool>,
+        /// Who reports (`robot:ID`, `key:ID`, ...): failures count once per reporter.
+        reporter: String,
+        /// An admin's failure counts as corroborated at once.
+        admin: bool,
+        reply: Reply<Option<OutcomeCounts>>,
     },
+}
+
+/// An entry's counts before and after a reported outcome.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct OutcomeCounts {
+    pub before: Reliability,
+    pub after: Reliability,
+}
+
+impl OutcomeCounts {
+    /// The counts after one outcome, from the entry's counts with it (`successes`,
+    /// `failures`), its distinct failure reporters before it, and whether the outcome's
+    /// failure came from a reporter not seen failing the entry before (`first`): that adds
+    /// one reporter, an admin's failure makes them corroborating at once (docs/method.md,
+    /// "Trust").
+    pub(super) fn counted(
+        (successes, failures): (i64, i64),
+        reporters_before: i64,
+        success: bool,
+        admin: bool,
+        first: bool,
+    ) -> Self {
+        let count = |x: i64| u32::try_from(x.max(0)).unwrap_or(u32::MAX);
+        let added = match (success, admin, first) {
+            (true, _, _) => 0,
+            (false, true, _) => CORROBORATING_REPORTERS,
+            (false, false, true) => 1,
+            (false, false, false) => 0,
+        };
+        let before_reporters = count(reporters_before);
+        let after = Reliability::with_reporters(
+            count(successes),
+            count(failures),
+            before_reporters.saturating_add(added),
+        );
+        let before = Reliability::with_reporters(
+            after.successes.saturating_sub(u32::from(success)),
+            after.failures.saturating_sub(u32::from(!success)),
+            before_reporters,
+        );
+        Self { before, after }
+    }
 }
 
 /// What a command will answer once its transaction commits.
@@ -46,6 +92,7 @@ pub(super) enum Answer {
     Inserted(Inserted),
     Imported(ImportReport),
     Found(bool),
+    Counted(Option<OutcomeCounts>),
 }
 
 /// A database the writer writes to: one transaction per batch, the index updated after it
@@ -107,10 +154,16 @@ fn send(command: Command, answer: Result<Answer, StoreError>) {
                 _ => unreachable!("an import answers Imported"),
             }));
         }
-        Command::Delete { reply, .. } | Command::Outcome { reply, .. } => {
+        Command::Delete { reply, .. } => {
             let _ = reply.send(answer.map(|a| match a {
                 Answer::Found(f) => f,
-                _ => unreachable!("a delete or outcome answers Found"),
+                _ => unreachable!("a delete answers Found"),
+            }));
+        }
+        Command::Outcome { reply, .. } => {
+            let _ = reply.send(answer.map(|a| match a {
+                Answer::Counted(c) => c,
+                _ => unreachable!("an outcome answers Counted"),
             }));
         }
     }
