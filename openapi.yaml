@@ -18,8 +18,8 @@ info:
     stable (see `ErrorCode`), `message` is for people.
 
     With auth on (`--auth on`, or `auto`, the default, when the server listens off loopback)
-    every route but `/healthz`, `/readyz` and `/openapi.yaml` needs `Authorization: Bearer
-    TOKEN`, a key made by `graspd keys create`. Scopes: `plan` (`/v1/analyze`, `/v1/grasp` with
+    every route but `/healthz`, `/readyz`, `/openapi.yaml` and the viewer's page and files
+    needs `Authorization: Bearer TOKEN`, a key made by `graspd keys create`. Scopes: `plan` (`/v1/analyze`, `/v1/grasp` with
     `learn=false`), `learn` (`/v1/grasp` storing), `report` (outcomes), `read` (list, get,
     export, metrics), `admin` (delete, import, audit; and everything else). 401 with
     `WWW-Authenticate: Bearer` for a missing, malformed, unknown, revoked or expired token;
@@ -332,8 +332,25 @@ paths:
         required: true
         content:
           application/x-ndjson:
+            description: One `ImportLine` a line (what `GET /v1/experiences/export` writes).
             schema:
               type: string
+          application/json:
+            description: One entry (an export of one line).
+            schema:
+              $ref: '#/components/schemas/ImportLine'
+            example:
+              descriptor: [0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01]
+              volume: 1.0
+              center_of_mass: [0.0, 0.0, 0.0]
+              principal_axes: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+              contacts:
+                - {position: [0.5, 0.0, 0.0], normal: [1.0, 0.0, 0.0]}
+                - {position: [-0.5, 0.0, 0.0], normal: [-1.0, 0.0, 0.0]}
+                - {position: [0.0, 0.5, 0.0], normal: [0.0, 1.0, 0.0]}
+              quality: 0.2
+              mu: 1.0
+              planned_as: unknown_simple
       responses:
         '401':
           $ref: '#/components/responses/Unauthorized'
@@ -504,6 +521,7 @@ paths:
   /viewer:
     get:
       operationId: viewer
+      security: []
       summary: The browser viewer, built into the binary (no CDN; works offline).
       description: |
         A page that draws what graspd answers: drop a cloud file on it (or pick one) and it
@@ -513,12 +531,13 @@ paths:
         cones, the hand at its pose, the candidates one by one and the numbers. Its
         experience tab pages through `GET /v1/experiences` and can delete an entry. When a
         request answers 401 the page asks for a key and keeps it in memory for the session.
+        The page and its files are open; the routes it calls need their scopes.
       parameters:
         - name: experience
           in: query
-          description: Open this experience entry (its triplet in the object's normalised frame, its numbers).
+          description: Open this experience entry (its triplet in the object's normalised frame, its numbers). Read by the page, not by the server, which serves the same page whatever it says; an id that is not an entry shows the page's error line.
           schema:
-            type: integer
+            type: string
       responses:
         '200':
           description: The page.
@@ -529,6 +548,7 @@ paths:
   /viewer/assets/{name}:
     get:
       operationId: viewerAsset
+      security: []
       summary: A script, style sheet or licence file of the viewer (three.js 0.170.0 is vendored, MIT).
       parameters:
         - name: name
@@ -1588,6 +1608,69 @@ components:
             passed_over:
               type: boolean
       additionalProperties: false
+    ImportLine:
+      description: |
+        An entry to import: the content of an `Experience`, with the table's fields optional
+        (`id` and `reliability` are ignored, as any field not named here). Checked beyond
+        what a schema can say: the principal axes orthonormal and right-handed, the contact
+        normals of unit length (within 1e-6), and a given `content_hash` equal to the
+        content's; otherwise `invalid_import`.
+      type: object
+      required: [descriptor, volume, center_of_mass, principal_axes, contacts, quality, mu, planned_as]
+      properties:
+        content_hash:
+          description: Checked against the content when given; empty or absent, computed.
+          type: string
+          pattern: '^([0-9a-f]{64})?$'
+        robot_id:
+          type: [string, 'null']
+        created_at:
+          description: RFC 3339, UTC; absent or `null`, the time of the import.
+          type: [string, 'null']
+        successes:
+          type: integer
+          minimum: 0
+          maximum: 4294967295
+        failures:
+          type: integer
+          minimum: 0
+          maximum: 4294967295
+        descriptor:
+          type: array
+          items:
+            type: number
+          minItems: 49
+          maxItems: 49
+        volume:
+          type: number
+          exclusiveMinimum: 0
+        center_of_mass:
+          $ref: '#/components/schemas/Vec3'
+        principal_axes:
+          type: array
+          items:
+            $ref: '#/components/schemas/Vec3'
+          minItems: 3
+          maxItems: 3
+        contacts:
+          type: array
+          items:
+            $ref: '#/components/schemas/ExperienceContact'
+          minItems: 3
+          maxItems: 3
+        quality:
+          type: number
+          minimum: 0
+        mu:
+          type: number
+          minimum: 0
+        planned_as:
+          type: string
+          enum: [unknown_simple, unknown_complex]
+        gripper:
+          type: string
+          minLength: 1
+          maxLength: 64
     ExperiencePage:
       type: object
       required: [experiences, next_after]

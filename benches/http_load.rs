@@ -17,13 +17,19 @@
 //! the bench starts and removes, as the tests do), each with the same workers, the requests
 //! sent to them in turn; what one replica learns the other answers as known.
 //! `GRASPD_LOAD_FLEET=0` leaves the fleet out.
+//!
+//! `GRASPD_LOAD_AUTH=1` adds the SQLite server with auth on (issue 27): every request sends
+//! the bearer token of a key with every scope, among 100 keys, and passes the check of
+//! every guarded route (token, scope, robot id) before its body is read.
 
 use std::net::SocketAddr;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-use graspd::app::{Application, ServeConfig};
+use graspd::app::{Application, ServeConfig, open_database};
+use graspd::experience::Database;
+use graspd::trust::{AuthMode, NewKey, Scopes, trust_store};
 
 #[path = "../tests/pg_support/mod.rs"]
 mod pg_support;
@@ -59,6 +65,7 @@ async fn load(
     clouds: Arc<Vec<Vec<u8>>>,
     requests: usize,
     clients: usize,
+    token: Option<&str>,
 ) -> Outcome {
     let client = reqwest::Client::builder()
         .timeout(Duration::from_secs(120))
@@ -71,11 +78,13 @@ async fn load(
             .map(|address| format!("http://{address}{path}"))
             .collect(),
     );
+    let authorization = token.map(|t| format!("Bearer {t}"));
     let started = Instant::now();
     let tasks: Vec<_> = (0..clients)
         .map(|_| {
             let (client, next, clouds, urls) =
                 (client.clone(), next.clone(), clouds.clone(), urls.clone());
+            let authorization = authorization.clone();
             tokio::spawn(async move {
                 let mut seen = Vec::new();
                 loop {
@@ -85,13 +94,13 @@ async fn load(
                     }
                     let body = clouds[i % clouds.len()].clone();
                     let sent = Instant::now();
-                    let response = client
+                    let mut request = client
                         .post(&urls[i % urls.len()])
-                        .header("content-type", "application/x-ply")
-                        .body(body)
-                        .send()
-                        .await
-                        .expect("answered");
+                        .header("content-type", "application/x-ply");
+                    if let Some(authorization) = &authorization {
+                        request = request.header("authorization", authorization);
+                    }
+                    let response = request.body(body).send().await.expect("answered");
                     let status = response.status().as_u16();
                     let _ = response.bytes().await;
                     seen.push((sent.elapsed(), status));
@@ -125,6 +134,7 @@ async fn start(
     database: std::path::PathBuf,
     workers: usize,
     clients: usize,
+    auth: AuthMode,
 ) -> (
     SocketAddr,
     tokio::sync::oneshot::Sender<()>,
@@ -133,6 +143,7 @@ async fn start(
     let mut config = ServeConfig::new(SocketAddr::from(([127, 0, 0, 1], 0)), database);
     config.workers = workers;
     config.queue = clients;
+    config.auth = auth;
     let app = Application::build(config).await.expect("server starts");
     let address = app.address();
     let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
@@ -149,10 +160,11 @@ async fn run_routes(
     clouds: &Arc<Vec<Vec<u8>>>,
     requests: usize,
     clients: usize,
+    token: Option<&str>,
 ) -> Vec<String> {
     let mut refused = Vec::new();
     for path in ["/v1/analyze", "/v1/grasp?learn=false", "/v1/grasp"] {
-        let outcome = load(addresses, path, clouds.clone(), requests, clients).await;
+        let outcome = load(addresses, path, clouds.clone(), requests, clients, token).await;
         let ms = |d: Duration| d.as_secs_f64() * 1e3;
         println!(
             "{label:<14} {path:<22} {:>9.1} {:>10.1} {:>10.1} {:>10.1}  {:?}",
@@ -190,21 +202,49 @@ fn main() {
             "database", "route", "req/s", "p50 ms", "p99 ms", "max ms"
         );
         let dir = tempfile::tempdir().expect("temporary directory");
-        let (address, stop, server) = start(dir.path().join("graspd.db"), workers, clients).await;
-        let mut refused = run_routes("sqlite", &[address], &clouds, requests, clients).await;
+        let (address, stop, server) =
+            start(dir.path().join("graspd.db"), workers, clients, AuthMode::Off).await;
+        let mut refused = run_routes("sqlite", &[address], &clouds, requests, clients, None).await;
         let _ = stop.send(());
         server.await.expect("server task").expect("server ran");
+        if env_or("GRASPD_LOAD_AUTH", 0) != 0 {
+            let dir = tempfile::tempdir().expect("temporary directory");
+            let database = dir.path().join("graspd.db");
+            let pool = open_database(&database).await.expect("database");
+            let store = trust_store(&Database::Sqlite(pool.clone()));
+            let mut tokens = Vec::new();
+            for i in 0..100 {
+                let key = NewKey {
+                    name: Some(format!("bench {i}")),
+                    scopes: Scopes::all(),
+                    robot_id: None,
+                    expires_at: None,
+                    rate: None,
+                    burst: None,
+                };
+                tokens.push(store.create_key(key).await.expect("key made").token);
+            }
+            pool.close().await;
+            let (address, stop, server) = start(database, workers, clients, AuthMode::On).await;
+            let token = Some(tokens[50].as_str());
+            let auth = run_routes("sqlite auth", &[address], &clouds, requests, clients, token);
+            refused.extend(auth.await);
+            let _ = stop.send(());
+            server.await.expect("server task").expect("server ran");
+        }
         if fleet {
             let cluster = pg_support::PgCluster::start();
             let url = cluster.create_database("graspd");
             let mut addresses = Vec::new();
             let mut stops = Vec::new();
             for _ in 0..2 {
-                let (address, stop, server) = start(url.clone().into(), workers, clients).await;
+                let (address, stop, server) =
+                    start(url.clone().into(), workers, clients, AuthMode::Off).await;
                 addresses.push(address);
                 stops.push((stop, server));
             }
-            refused.extend(run_routes("postgres x2", &addresses, &clouds, requests, clients).await);
+            let fleet = run_routes("postgres x2", &addresses, &clouds, requests, clients, None);
+            refused.extend(fleet.await);
             for (stop, server) in stops {
                 let _ = stop.send(());
                 server.await.expect("server task").expect("server ran");

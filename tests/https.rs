@@ -45,6 +45,9 @@ async fn get_over_tls(
 ) -> std::io::Result<String> {
     let mut roots = RootCertStore::empty();
     roots.add(trusted).expect("certificate trusted");
+    // ring, as the server's rustls uses (no post-quantum key exchange, which rustls marks
+    // by deprecating this; a test of our certificate handling does not need it).
+    #[allow(deprecated)]
     let provider = Arc::new(tokio_rustls::rustls::crypto::ring::default_provider());
     let client = ClientConfig::builder_with_provider(provider)
         .with_safe_default_protocol_versions()

@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use graspd::app::open_postgres;
 use graspd::experience::Database;
-use graspd::trust::{AuthMode, CreatedKey, NewKey, Scopes, TrustStore, trust_store};
+use graspd::trust::{AuthMode, CreatedKey, NewKey, Scopes, trust_store};
 use http_support::{TestServer, assert_documented, error_code};
 use pg_support::PgCluster;
 use reqwest::Method;
@@ -128,11 +128,13 @@ async fn keys_scopes_outcomes_and_the_audit_trail_hold_across_two_postgres_repli
         let (code, _) = error_code("GET", "/v1/experiences", unknown, 401).await;
         assert_eq!(code, "unknown_token");
     }
-    // A key made after both started works at once on either (its id is new to both rings).
+    // A key made after both started works on either within the ring's re-read on an unknown
+    // id (at most every 100 ms), without waiting for the 1 s refresh.
     let arm2 = store
         .create_key(key("report,read", Some("arm-2")))
         .await
         .unwrap();
+    tokio::time::sleep(Duration::from_millis(110)).await;
     let listed = send(
         &second,
         Method::GET,
@@ -142,7 +144,7 @@ async fn keys_scopes_outcomes_and_the_audit_trail_hold_across_two_postgres_repli
         None,
     )
     .await;
-    assert_eq!(listed.status(), 200);
+    assert_documented("GET", "/v1/experiences", listed).await;
 
     // 403: a missing scope, and an X-Robot-Id that contradicts the key's robot.
     let refused = send(

@@ -1,7 +1,8 @@
 //! The viewer in a real browser (issue 29): the real server on loopback, Debian's Chromium
 //! headless over WebDriver. The page is given a dev cloud as a user picks one, and must show
 //! the quality the API answers, draw something (the canvas is not blank), open a stored entry
-//! by `?experience=ID`, and draw a 10,000-point answer fast enough to use.
+//! by `?experience=ID`, and draw a 10,000-point answer fast enough to use; with auth on it
+//! asks for a key and sends it (issue 27).
 //!
 //! Set `GRASPD_SCREENSHOT_DIR` to keep the screenshots the tests take.
 
@@ -12,8 +13,11 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use browser_support::{Browser, luminance_deviation};
+use graspd::app::open_database;
+use graspd::experience::Database;
 use graspd::geometry::{Point, PointCloud};
 use graspd::io::{Precision, write_cloud_ply};
+use graspd::trust::{AuthMode, NewKey, Scopes, trust_store};
 use http_support::TestServer;
 use rand::{Rng, SeedableRng};
 use serde_json::Value;
@@ -193,6 +197,73 @@ async fn the_experience_query_opens_that_entry() {
     }
     let row = browser.text("#experiences tbody tr").await;
     assert!(row.starts_with(&format!("#{id}")), "row: {row}");
+    browser.stop().await;
+    server.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn with_auth_on_the_page_asks_for_a_key_and_sends_it_as_a_bearer_token() {
+    let _one = ONE_BROWSER.lock().await;
+    // Issue 27: an admin key in the database, the server with auth on.
+    let dir = tempfile::tempdir().unwrap();
+    let pool = open_database(&dir.path().join("graspd.db")).await.unwrap();
+    let key = NewKey {
+        name: Some("viewer".into()),
+        scopes: Scopes::all(),
+        robot_id: None,
+        expires_at: None,
+        rate: None,
+        burst: None,
+    };
+    let token = trust_store(&Database::Sqlite(pool.clone()))
+        .create_key(key)
+        .await
+        .unwrap()
+        .token;
+    pool.close().await;
+    let server = TestServer::start_in(dir, |c| c.auth = AuthMode::On).await;
+    let stored = server
+        .client
+        .post(server.url("/v1/grasp?seed=1&learn=true"))
+        .bearer_auth(&token)
+        .header("content-type", "application/x-ply")
+        .body(std::fs::read(data_path("objects/mug/full.ply")).unwrap())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(stored.status(), 200);
+    let id = stored.json::<Value>().await.unwrap()["experience_id"]
+        .as_i64()
+        .expect("a stored entry");
+
+    let browser = Browser::start().await;
+    browser
+        .goto(&server.url(&format!("/viewer?experience={id}")))
+        .await;
+    // The entry's route answers 401: the page opens its key dialog.
+    let started = std::time::Instant::now();
+    while browser
+        .eval("return document.getElementById('key-dialog').open;")
+        .await
+        != Value::Bool(true)
+    {
+        assert!(started.elapsed() < PATIENCE, "no key dialog");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    browser
+        .eval(&format!(
+            "document.getElementById('key-input').value = {};",
+            Value::String(token.clone())
+        ))
+        .await;
+    browser.click("#key-ok").await;
+    browser.wait_for_state("shown", PATIENCE).await;
+    assert_eq!(browser.text("#n-experience_id").await, id.to_string());
+    // Kept in memory only: nothing in the page's storage.
+    let stored_items = browser
+        .eval("return localStorage.length + sessionStorage.length;")
+        .await;
+    assert_eq!(stored_items, 0);
     browser.stop().await;
     server.stop().await;
 }
