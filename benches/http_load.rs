@@ -227,7 +227,8 @@ fn main() {
             pool.close().await;
             let (address, stop, server) = start(database, workers, clients, AuthMode::On).await;
             let token = Some(tokens[50].as_str());
-            let auth = run_routes("sqlite auth", &[address], &clouds, requests, clients, token);
+            let addresses = [address];
+            let auth = run_routes("sqlite auth", &addresses, &clouds, requests, clients, token);
             refused.extend(auth.await);
             let _ = stop.send(());
             server.await.expect("server task").expect("server ran");

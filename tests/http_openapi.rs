@@ -158,6 +158,13 @@ fn schema_example(name: &str) -> Value {
         }
         "ImportReport" => serde_json::json!({"imported": 1, "already_present": 0, "ids": [1]}),
         "AuditEvent" => audit_example(),
+        "ImportLine" => {
+            let mut line = experience_example();
+            for table_field in ["id", "reliability"] {
+                line.as_object_mut().unwrap().remove(table_field);
+            }
+            line
+        }
         "AuditPage" => serde_json::json!({"events": [audit_example()], "next_after": null}),
         "Hand" => {
             serde_json::json!({"kind": "barrett", "position": v3, "orientation": [1.0, 0.0, 0.0, 0.0],

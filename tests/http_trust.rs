@@ -81,14 +81,17 @@ fn entry_line(nudge: f64) -> String {
     .to_string()
 }
 
-/// The routes that need a key, the scope each needs, and a request that is cheap whether
-/// it passes (a 4xx of its own or a 200) or not.
-fn guarded_routes() -> Vec<(
+/// A route, the scope it needs, and a body to send it.
+type GuardedRoute = (
     Method,
     &'static str,
     &'static str,
     Option<(&'static str, Vec<u8>)>,
-)> {
+);
+
+/// The routes that need a key, the scope each needs, and a request that is cheap whether
+/// it passes (a 4xx of its own or a 200) or not.
+fn guarded_routes() -> Vec<GuardedRoute> {
     let empty_json = || Some(("application/json", b"{}".to_vec()));
     vec![
         (Method::POST, "/v1/analyze", "plan", empty_json()),

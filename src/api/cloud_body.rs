@@ -177,7 +177,6 @@ pub(super) fn discard_refused(body: Body, limit: usize) {
 }
 
 /// Reads and drops `body`, at most `limit` bytes and `patience`.
-
 async fn discard(mut body: Body, limit: usize, patience: Duration) {
     let drain = async {
         let mut seen = 0usize;
