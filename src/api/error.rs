@@ -14,7 +14,7 @@ use crate::geometry::CloudError;
 use crate::io::ReadError;
 use crate::planner::PlanError;
 use crate::service::{PoolError, ServiceError};
-use crate::trust::AuthError;
+use crate::trust::{AuthError, TrustError};
 
 /// Why a request got no regular answer.
 #[derive(Debug, thiserror::Error)]
@@ -152,6 +152,9 @@ impl ApiError {
                 ServiceError::ExperienceNotFound(_) => (S::NOT_FOUND, "experience_not_found"),
                 ServiceError::Import(_) => (S::UNPROCESSABLE_ENTITY, "invalid_import"),
                 ServiceError::Gripper(_) => (S::UNPROCESSABLE_ENTITY, "invalid_parameter"),
+                ServiceError::Trust(TrustError::Unavailable(_)) => {
+                    (S::SERVICE_UNAVAILABLE, "database_unavailable")
+                }
                 ServiceError::Trust(_) => (S::INTERNAL_SERVER_ERROR, "internal"),
                 ServiceError::Store(error) => match error {
                     StoreError::Entry(_) => (S::UNPROCESSABLE_ENTITY, "invalid_import"),
@@ -192,6 +195,7 @@ impl IntoResponse for ApiError {
             Self::Service(ServiceError::Pool(PoolError::Busy { retry_after, .. }))
             | Self::Auth(AuthError::RateLimited { retry_after, .. }) => Some(*retry_after),
             Self::Service(ServiceError::Store(StoreError::Unavailable(_)))
+            | Self::Service(ServiceError::Trust(TrustError::Unavailable(_)))
             | Self::NotReady(ServiceError::Store(StoreError::Unavailable(_))) => {
                 Some(DATABASE_RETRY_AFTER)
             }

@@ -31,5 +31,5 @@ pub use reliability::{CORROBORATING_REPORTERS, PRIOR_FAILURES, PRIOR_SUCCESSES, 
 pub use shape_frame::{AXIS_SIGNS, MOMENT_TIE, ShapeFrame};
 pub use store::{
     Database, ExperienceStore, ImportReport, Inserted, OutcomeCounts, Page, ReplicationStatus,
-    StoreError,
+    StoreError, is_unavailable,
 };

@@ -6,19 +6,31 @@ use std::sync::Arc;
 use futures_util::future::BoxFuture;
 
 use super::{ApiKey, AuditEvent, AuditPage, CreatedKey, NewKey, PgTrustStore, SqliteTrustStore};
-use crate::experience::Database;
+use crate::experience::{Database, is_unavailable};
 
 /// Why a key or audit operation failed.
 #[derive(Debug, thiserror::Error)]
 pub enum TrustError {
     #[error("database: {0}")]
-    Database(#[from] sqlx::Error),
+    Database(sqlx::Error),
+    /// The database does not answer (refused, lost or timed-out connection); worth retrying.
+    #[error("the database is unavailable: {0}")]
+    Unavailable(String),
     #[error("key row {id} is corrupt: {message}")]
     Corrupt { id: i64, message: String },
     #[error("the operating system's random source failed: {0}")]
     Random(String),
     #[error("no key with id {0}")]
     UnknownKey(i64),
+}
+
+impl From<sqlx::Error> for TrustError {
+    fn from(error: sqlx::Error) -> Self {
+        match is_unavailable(&error) {
+            true => Self::Unavailable(error.to_string()),
+            false => Self::Database(error),
+        }
+    }
 }
 
 /// What revoking did.

@@ -28,6 +28,7 @@ use sqlite::SqliteWriter;
 use writer::{Command, run_writer};
 
 pub use database::Database;
+pub use postgres::is_unavailable;
 pub use replication::ReplicationStatus;
 pub use writer::OutcomeCounts;
 

@@ -27,7 +27,16 @@ pub(super) const CHANGE_LOCK: i64 = 7_220_556_120_963;
 /// A database error as the store reports it: a lost or refused connection is
 /// [`StoreError::Unavailable`] (the client may retry), anything else stays an error.
 pub(super) fn store_error(error: sqlx::Error) -> StoreError {
-    let unavailable = match &error {
+    match is_unavailable(&error) {
+        true => StoreError::Unavailable(error.to_string()),
+        false => StoreError::Database(error),
+    }
+}
+
+/// Whether `error` says the database does not answer (a refused, lost or timed-out
+/// connection, a server shutting down or full): worth retrying, not a fault of the request.
+pub fn is_unavailable(error: &sqlx::Error) -> bool {
+    match error {
         sqlx::Error::Io(_)
         | sqlx::Error::Tls(_)
         | sqlx::Error::PoolTimedOut
@@ -40,10 +49,6 @@ pub(super) fn store_error(error: sqlx::Error) -> StoreError {
             .code()
             .is_some_and(|c| c.starts_with("08") || c.starts_with("57P0") || c == "53300"),
         _ => false,
-    };
-    match unavailable {
-        true => StoreError::Unavailable(error.to_string()),
-        false => StoreError::Database(error),
     }
 }
 
