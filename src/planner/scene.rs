@@ -166,7 +166,10 @@ pub fn plan_views(
         scene,
         workspace,
     } = analyze_views(input, &options.analyze, scene_options, cancel)?;
-    let plan = search_in(analysis, &in_scene(options), &workspace, cancel)?;
+    let plan = match scene {
+        Some(_) => search_in(analysis, &in_scene(options), &workspace, cancel)?,
+        None => search_in(analysis, options, &workspace, cancel)?,
+    };
     Ok(scene_plan(plan, scene, &workspace))
 }
 
