@@ -3,10 +3,9 @@
 use std::num::NonZero;
 
 use kiddo::SquaredEuclidean;
-use nalgebra::{Matrix3, SymmetricEigen};
 use rayon::prelude::*;
 
-use crate::geometry::{Point, Real, kd_tree};
+use crate::geometry::{Point, Real, fit_plane, kd_tree};
 
 /// Local statistics of a set of measured points.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,21 +62,10 @@ pub fn point_noise(points: &[Point], k: usize) -> PointNoise {
 /// RMS distance of `points` to their least-squares plane, times √(n / (n − 3)).
 fn plane_rms(points: &[Point]) -> Real {
     let n = points.len() as Real;
-    if points.len() < 4 {
-        return 0.0;
+    match fit_plane(points) {
+        Some(fit) if points.len() >= 4 => (fit.variance * n / (n - 3.0)).sqrt(),
+        _ => 0.0,
     }
-    let centroid = points.iter().fold(Point::origin(), |c, p| c + p.coords / n);
-    let covariance = points.iter().fold(Matrix3::zeros(), |m, p| {
-        let d = p - centroid;
-        m + d * d.transpose() / n
-    });
-    let smallest = SymmetricEigen::new(covariance)
-        .eigenvalues
-        .iter()
-        .copied()
-        .fold(Real::INFINITY, Real::min)
-        .max(0.0);
-    (smallest * n / (n - 3.0)).sqrt()
 }
 
 /// The median of `values` (0 when empty); reorders them.

@@ -5,10 +5,9 @@
 use std::num::NonZero;
 
 use kiddo::SquaredEuclidean;
-use nalgebra::{Matrix3, SymmetricEigen};
 use rayon::prelude::*;
 
-use crate::geometry::{Point, Real, Vector, kd_tree};
+use crate::geometry::{Point, Real, fit_plane, kd_tree};
 
 /// The points of one view, smoothed, with how many were dropped as flying pixels.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,9 +37,9 @@ pub fn smooth_surface(view: &[Point], k: usize, outlier: Real) -> Smoothed {
                 .map(|n| view[n.item as usize])
                 .filter(|q| q != p)
                 .collect();
-            let (centroid, normal) = plane_fit(&neighbours)?;
-            let offset = (p - centroid).dot(&normal);
-            (offset.abs() <= outlier).then(|| p - normal * offset)
+            let fit = fit_plane(&neighbours)?;
+            let offset = (p - fit.centroid).dot(&fit.normal);
+            (offset.abs() <= outlier).then(|| p - fit.normal * offset)
         })
         .collect();
     let points: Vec<Point> = moved.iter().flatten().copied().collect();
@@ -48,23 +47,6 @@ pub fn smooth_surface(view: &[Point], k: usize, outlier: Real) -> Smoothed {
         dropped: view.len() - points.len(),
         points,
     }
-}
-
-/// The centroid and unit normal of the least-squares plane of `points` (at least 3).
-fn plane_fit(points: &[Point]) -> Option<(Point, Vector)> {
-    if points.len() < 3 {
-        return None;
-    }
-    let n = points.len() as Real;
-    let centroid = points.iter().fold(Point::origin(), |c, p| c + p.coords / n);
-    let covariance = points.iter().fold(Matrix3::zeros(), |m, p| {
-        let d = p - centroid;
-        m + d * d.transpose()
-    });
-    let eigen = SymmetricEigen::new(covariance);
-    let smallest = (0..3).min_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]))?;
-    let normal = eigen.eigenvectors.column(smallest).into_owned();
-    (normal.norm() > 0.5).then(|| (centroid, normal.normalize()))
 }
 
 #[cfg(test)]
