@@ -1025,7 +1025,7 @@ components:
     ObjectFields:
       description: The object's measures, shared by `AnalyzeResponse` and `GraspResponse.object`.
       type: object
-      required: [volume, center_of_mass, principal_axes, surface_area, hull_volume, convexity, mesh_confidence, parts, convexity_gain, points_in, points_used, normals]
+      required: [volume, center_of_mass, principal_axes, surface_area, hull_volume, convexity, mesh_confidence, supported_area, parts, convexity_gain, points_in, points_used, normals]
       properties:
         volume:
           description: m³, of the reconstructed closed mesh.
@@ -1055,6 +1055,11 @@ components:
           maximum: 1
         mesh_confidence:
           description: Fraction of the input points the mesh represents; meshes under 0.90 are refused.
+          type: number
+          minimum: 0
+          maximum: 1
+        supported_area:
+          description: Fraction of the mesh's area on faces whose centre lies within 5 point spacings of a point. Meshes with more than 15 % unsupported are refused (`low_mesh_confidence`), but a scene's completed mesh, whose unseen side `observed_fraction` reports.
           type: number
           minimum: 0
           maximum: 1

@@ -83,7 +83,7 @@ fn volume_error(views: &[ObservedView], truth: f64) -> (f64, CompletionKind) {
     );
     match analyze_shape(
         &completion.cloud,
-        &AnalyzeOptions::default(),
+        &AnalyzeOptions::default().for_completion(),
         &Cancel::new(),
     ) {
         Ok(analysis) => (analysis.object.volume / truth - 1.0, completion.kind),

@@ -9,7 +9,7 @@ mod common;
 
 use common::depth_camera::joined;
 use graspd::geometry::{MassProperties, Point, PointCloud, Real, TriMesh};
-use graspd::planner::{AnalyzeOptions, Cancel, PlanError, analyze_shape};
+use graspd::planner::{AnalyzeOptions, Cancel, analyze_shape};
 use rayon::prelude::*;
 
 fn cuboid(lo: [Real; 3], hi: [Real; 3]) -> TriMesh {
@@ -67,16 +67,14 @@ struct Row {
     family: &'static str,
     thickness_mm: Real,
     recipe: &'static str,
-    /// The volume's relative error and the mesh confidence; `None` when the mesh was refused.
-    answered: Option<(Real, Real)>,
+    /// The volume's relative error, the mesh confidence and the supported area; the message
+    /// when the mesh was refused.
+    answered: Result<(Real, Real, Real), String>,
 }
 
-#[test]
-#[ignore = "issue 30's bound, not met yet: 8 of 36 (every family's 2 mm walls when noisy, the \
-            2 mm tray's full cloud, the tray and the channel at 800 points) answer volumes \
-            33-651 % off with confidence 0.96-1.00. cargo test --release --test thin_walls \
-            -- --ignored --nocapture prints the table"]
-fn a_thin_walled_volume_far_off_is_never_answered_with_confidence() {
+/// Every family at every thickness in every recipe, analysed, printed as a table; the rows
+/// whose volume is more than 20 % off and answered.
+fn confident_misses() -> Vec<String> {
     let cases: Vec<(&'static str, Real, TriMesh)> = [0.002, 0.004, 0.008]
         .into_iter()
         .flat_map(|t| families(t).into_iter().map(move |(f, m)| (f, t, m)))
@@ -96,8 +94,12 @@ fn a_thin_walled_volume_far_off_is_never_answered_with_confidence() {
             recipes.into_iter().map(move |(recipe, cloud)| {
                 let answer = analyze_shape(&cloud, &AnalyzeOptions::default(), &Cancel::new());
                 let answered = match answer {
-                    Ok(a) => Some((a.object.volume / truth - 1.0, a.object.mesh_confidence)),
-                    Err(PlanError::Mesh(_)) => None,
+                    Ok(a) => Ok((
+                        a.object.volume / truth - 1.0,
+                        a.object.mesh_confidence,
+                        a.object.supported_area,
+                    )),
+                    Err(e) if e.code() == "low_mesh_confidence" => Err(e.to_string()),
                     Err(e) => panic!("{family} {t} {recipe}: {e}"),
                 };
                 Row {
@@ -109,25 +111,51 @@ fn a_thin_walled_volume_far_off_is_never_answered_with_confidence() {
             })
         })
         .collect();
-    println!("family      wall   recipe  volume error  confidence");
+    println!("family      wall   recipe  volume error  confidence  supported");
     let mut failures = Vec::new();
     for r in &rows {
-        let error = r.answered.map_or("refused".to_string(), |(e, _)| {
-            format!("{:+.1} %", 100.0 * e)
-        });
-        let confidence = r
-            .answered
-            .map_or("-".to_string(), |(_, c)| format!("{c:.3}"));
+        let line = match &r.answered {
+            Ok((e, c, s)) => format!("{:>+10.1} %  {c:>10.3}  {s:>9.3}", 100.0 * e),
+            Err(message) => format!("refused: {message}"),
+        };
         println!(
-            "{:<11} {:>2.0} mm  {:<6}  {:>12}  {:>10}",
-            r.family, r.thickness_mm, r.recipe, error, confidence
+            "{:<11} {:>2.0} mm  {:<6}  {line}",
+            r.family, r.thickness_mm, r.recipe
         );
-        if r.answered.is_some_and(|(e, _)| e.abs() > 0.20) {
+        if let Ok((e, c, _)) = r.answered
+            && e.abs() > 0.20
+        {
             failures.push(format!(
-                "{} {} mm {}: {error} answered with confidence {confidence}",
-                r.family, r.thickness_mm, r.recipe
+                "{} {} mm {}: {:+.1} % answered with confidence {c:.3}",
+                r.family,
+                r.thickness_mm,
+                r.recipe,
+                100.0 * e
             ));
         }
     }
-    assert!(failures.is_empty(), "{failures:#?}");
+    failures
+}
+
+/// A regression guard at the level measured: the noisy 2 mm walls, whose volumes swell by
+/// 200-650 %, are refused for the area of their meshes that no point supports; 4 of 36 rows
+/// still answer a volume 33-113 % off with confidence 0.96-0.98 (the 2 mm tray's full
+/// cloud; the 2 mm tray and channel and the 4 mm tray at 800 points).
+#[test]
+fn a_noisy_thin_wall_far_off_is_refused_and_no_more_than_four_rows_miss() {
+    let misses = confident_misses();
+    assert!(
+        misses.len() <= 4 && !misses.iter().any(|m| m.contains("noisy")),
+        "{misses:#?}"
+    );
+}
+
+#[test]
+#[ignore = "issue 30's bound, not met yet: 4 of 36 (the 2 mm tray's full cloud, the 2 mm tray \
+            and channel and the 4 mm tray at 800 points) answer volumes 33-113 % off with \
+            confidence 0.96-0.98. cargo test --release --test thin_walls -- --ignored \
+            --nocapture prints the table"]
+fn a_thin_walled_volume_far_off_is_never_answered_with_confidence() {
+    let misses = confident_misses();
+    assert!(misses.is_empty(), "{misses:#?}");
 }

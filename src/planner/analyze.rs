@@ -12,11 +12,11 @@ use crate::cloud::{
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
     MassProperties, NormalHullOptions, PointCloud, Real, TriMesh, Vector, convex_hull,
-    convex_hull_with_sources, normal_hull,
+    convex_hull_with_sources, normal_hull, point_spacing,
 };
 use crate::reconstruct::{
-    DOUBTFUL_GUIDE_WEIGHT, ReconstructError, ReconstructOptions, Reconstruction,
-    Tetrahedralization, UnbiasOptions, confidence, unbias,
+    DOUBTFUL_GUIDE_WEIGHT, ReconstructError, ReconstructOptions, Reconstruction, SUPPORT_REACH,
+    Tetrahedralization, UnbiasOptions, confidence, supported_area, unbias,
 };
 use crate::segment::{SegmentOptions, Segmentation, segment};
 
@@ -63,6 +63,17 @@ impl Default for AnalyzeOptions {
     }
 }
 
+impl AnalyzeOptions {
+    /// These options for a scene's completed cloud: its mesh spans what no camera saw, and
+    /// the scene's observed fraction says how much, so its unsupported faces are reported,
+    /// not refused.
+    pub fn for_completion(&self) -> Self {
+        let mut options = self.clone();
+        options.reconstruct.max_unsupported_area = 1.0;
+        options
+    }
+}
+
 /// The measures of the object, as the `object` of the HTTP contract.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ObjectReport {
@@ -81,6 +92,9 @@ pub struct ObjectReport {
     pub convexity: Real,
     /// Fraction of the points the mesh represents.
     pub mesh_confidence: Real,
+    /// Fraction of the mesh's area within a few point spacings of a point (meshes with
+    /// more than 15 % unsupported are refused, but a scene's completed ones).
+    pub supported_area: Real,
     /// Graspable parts (1 for objects with convexity ≥ 0.85 and for known objects, which are
     /// not segmented).
     pub parts: usize,
@@ -206,6 +220,7 @@ pub fn analyze_shape(
         samples,
         mesh,
         confidence: mesh_confidence,
+        supported,
     } = built?;
     cancel.check()?;
 
@@ -228,6 +243,7 @@ pub fn analyze_shape(
         hull_volume,
         convexity: (mass.volume / hull_volume).clamp(0.0, 1.0),
         mesh_confidence,
+        supported_area: supported,
         parts: 1,
         convexity_gain: 0.0,
         points_in,
@@ -260,6 +276,8 @@ struct Built {
     samples: PointCloud,
     mesh: TriMesh,
     confidence: Real,
+    /// The fraction of the mesh's area its points support.
+    supported: Real,
 }
 
 /// Steps 4–6 on the cleaned cloud: decimation to n ± 5 % with eq. (1) on `hull_area`, the
@@ -421,10 +439,25 @@ fn build_mesh(
         });
         tracing::debug!(offset, noise, "the noisy mesh moved onto its points");
     }
+    // The mesh must follow its points both ways: the confidence asks that every point lie
+    // near a face, this that every face lie near a point (issue 30: a wall closed over a
+    // hollow passes the first).
+    let supported = timings.time("mesh", || {
+        let spacing = point_spacing(clean.points()).max(point_spacing(samples.points()));
+        supported_area(&mesh, clean.points(), SUPPORT_REACH * spacing)
+    });
+    let max_unsupported = mesh_options.max_unsupported_area;
+    if 1.0 - supported > max_unsupported {
+        return Err(PlanError::Mesh(ReconstructError::Unsupported {
+            supported,
+            max_unsupported,
+        }));
+    }
     Ok(Built {
         samples,
         mesh,
         confidence: mesh_confidence,
+        supported,
     })
 }
 

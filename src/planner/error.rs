@@ -30,7 +30,9 @@ impl PlanError {
             }
             Self::Coplanar | Self::Mesh(ReconstructError::Coplanar) => "coplanar_points",
             Self::Mesh(ReconstructError::NoSurface) => "no_surface",
-            Self::Mesh(ReconstructError::LowConfidence { .. }) => "low_mesh_confidence",
+            Self::Mesh(
+                ReconstructError::LowConfidence { .. } | ReconstructError::Unsupported { .. },
+            ) => "low_mesh_confidence",
             Self::Grasp(GraspError::NoTriplet { .. } | GraspError::TooWide { .. }) => "no_grasp",
             Self::Grasp(_) => "bad_grasp_parameters",
             Self::Scene(error) => error.code(),

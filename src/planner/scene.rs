@@ -104,7 +104,7 @@ fn analyze_scene(
         needed: options.min_points,
     })?;
     let completion = completion_name(completed.kind);
-    let mut analysis = analyze_shape(&completed.cloud, options, cancel)?;
+    let mut analysis = analyze_shape(&completed.cloud, &options.for_completion(), cancel)?;
     timings.extend(&analysis.timings);
     let tolerance = completed.spacing + 2.0 * completed.noise;
     let observed_fraction = timings.time("measure", || {

@@ -13,7 +13,9 @@
 //! 6. `boundary.rs`: the faces between inside and outside, oriented outward;
 //! 7. [`confidence`]: the fraction of points the mesh represents;
 //! 8. [`unbias`]: a noisy cloud's mesh moved onto its points, which its smoothing left
-//!    a little outside it.
+//!    a little outside it;
+//! 9. [`supported_area`]: the fraction of the mesh's area near a measured point, which
+//!    bounds the confidence from the other side.
 
 mod boundary;
 mod circumspheres;
@@ -22,6 +24,7 @@ mod labelling;
 mod manifold;
 mod poles;
 mod shield;
+mod supported_area;
 mod unbias;
 
 use std::time::Instant;
@@ -29,6 +32,7 @@ use std::time::Instant;
 use crate::geometry::{Delaunay3, DelaunayError, Point, PointCloud, TriMesh, Vector};
 
 pub use confidence::confidence;
+pub use supported_area::{SUPPORT_REACH, supported_area};
 pub use unbias::{UnbiasOptions, unbias};
 
 /// Parameters of the reconstruction; the defaults are the paper's, but the guide's weight,
@@ -51,6 +55,10 @@ pub struct ReconstructOptions {
     /// 10–15 %, tetrahedra bridging their walls and holes labelled inside. Guides that are
     /// wrong about as often as the balls get [`DOUBTFUL_GUIDE_WEIGHT`].
     pub guide_weight: f64,
+    /// Meshes with more than this fraction of their area unsupported by the points are
+    /// rejected ([`supported_area`]; default 0.15). A scene's completion sets 1: the faces
+    /// across what no camera saw are reported by the observed fraction instead.
+    pub max_unsupported_area: f64,
 }
 
 /// [`ReconstructOptions::guide_weight`] for the normals of a noisy cloud, whose tetrahedra
@@ -67,6 +75,7 @@ impl Default for ReconstructOptions {
             confidence_tolerance: 0.01,
             shield_points: 256,
             guide_weight: 100.0,
+            max_unsupported_area: 0.15,
         }
     }
 }
@@ -99,6 +108,15 @@ pub enum ReconstructError {
         "mesh confidence {confidence:.3} is below the minimum {minimum:.2}: the points do not describe a closed surface well enough"
     )]
     LowConfidence { confidence: f64, minimum: f64 },
+    #[error(
+        "{:.0} % of the mesh's area lies far from every point (at most {:.0} %): a thin wall may be closed over the hollow beside it",
+        100.0 * (1.0 - supported),
+        100.0 * max_unsupported
+    )]
+    Unsupported {
+        supported: f64,
+        max_unsupported: f64,
+    },
 }
 
 /// Builds a closed mesh through the points of `cloud` (paper II-C), guided by its normals

@@ -3,9 +3,9 @@
 
 use super::{
     PlaneFrame, SceneError, SceneOptions, SupportFit, convex_polygon, euclidean_clusters,
-    fit_support_plane, is_real_support, merge_over_footprint, point_spacing, refit_support_plane,
+    fit_support_plane, is_real_support, merge_over_footprint, refit_support_plane,
 };
-use crate::geometry::{Plane, Point, Real, Vector, View, bounding_box};
+use crate::geometry::{Plane, Point, Real, Vector, View, bounding_box, point_spacing};
 
 /// What a request says of its scene.
 #[derive(Debug, Clone, Copy, Default)]

@@ -222,6 +222,7 @@ function warningsOf(answer, object, grasp, threshold) {
     if (Array.isArray(grasp.contacts) && grasp.contacts.some((c) => c.observed === false)) list.push('a contact lies on completed (unseen) surface (drawn hollow)');
   }
   if (typeof object.mesh_confidence === 'number' && object.mesh_confidence < 0.95) list.push(`mesh confidence ${object.mesh_confidence.toFixed(3)}: under 0.95`);
+  if (typeof object.supported_area === 'number' && object.supported_area < 0.95 && object.completion === undefined) list.push(`${(100 * (1 - object.supported_area)).toFixed(0)} % of the mesh lies far from every point`);
   if (typeof object.observed_fraction === 'number' && object.observed_fraction < 0.5) list.push(`only ${(100 * object.observed_fraction).toFixed(0)} % of the mesh was observed`);
   return list;
 }
@@ -269,6 +270,7 @@ function drawAnswer() {
     ['candidate', 'candidate', grasps.length > 1 ? `${candidate + 1} of ${grasps.length}` : undefined],
     ['candidates_found', 'candidates found', answer.candidates ? `${answer.candidates.found} of ${answer.candidates.requested}` : undefined],
     ['mesh_confidence', 'mesh confidence', object.mesh_confidence],
+    ['supported_area', 'supported area', object.supported_area],
     ['completion', 'completion', object.completion], ['observed_fraction', 'observed fraction', object.observed_fraction],
     ['viewpoint', 'viewpoint in the file', viewerState.viewpoint ?? undefined],
     ['viewpoints_known', 'viewpoint used', answer.scene ? answer.scene.viewpoints_known : undefined],

@@ -4,7 +4,7 @@ use std::num::NonZero;
 
 use kiddo::SquaredEuclidean;
 
-use crate::geometry::{Point, Real, kd_tree};
+use super::{Point, Real, kd_tree};
 
 const TWO: NonZero<usize> = NonZero::<usize>::MIN.saturating_add(1);
 
