@@ -2,6 +2,7 @@
 
 use graspd::geometry::{Point, PointCloud};
 use graspd::planner::{AnalyzeOptions, Cancel, PlanError, analyze};
+use graspd::reconstruct::ReconstructError;
 use proptest::prelude::*;
 
 fn cloud(points: Vec<Point>) -> PointCloud {
@@ -134,5 +135,21 @@ proptest! {
             prop_assert!(analysis.object.volume > 0.0);
             prop_assert!(analysis.mesh.topology().is_closed_manifold());
         }
+    }
+}
+
+/// A sparse cloud (fewer points than the decimation's target) is meshed, interpolated and
+/// meshed again; its confidence is then judged on the measured points, and refused under
+/// 0.90 like any other. 600 points on a sphere and 120 on a smaller one inside it: the mesh
+/// is the outer sphere and represents 600 of the 720 points (0.83).
+#[test]
+fn a_sparse_cloud_whose_mesh_misses_a_sixth_of_its_points_is_refused() {
+    let mut points = sphere(600, 0.05);
+    points.extend(sphere(120, 0.03));
+    match analyze_points(points) {
+        Err(PlanError::Mesh(ReconstructError::LowConfidence { confidence, .. })) => {
+            assert!(confidence < 0.90, "{confidence}")
+        }
+        other => panic!("{:?}", other.map(|a| a.object.mesh_confidence)),
     }
 }

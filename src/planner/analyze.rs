@@ -432,6 +432,12 @@ fn build_mesh(
                 mesh_options.confidence_tolerance,
             )
         });
+        if mesh_confidence < mesh_options.min_confidence {
+            return Err(PlanError::Mesh(ReconstructError::LowConfidence {
+                confidence: mesh_confidence,
+                minimum: mesh_options.min_confidence,
+            }));
+        }
     }
     if noisy {
         let offset = timings.time("mesh", || {
