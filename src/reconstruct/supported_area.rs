@@ -18,7 +18,7 @@ use crate::geometry::{Point, Real, TriMesh, kd_tree};
 /// (`tests/thin_walls.rs`, and the dev set's clouds and rescans): at 5 spacings every dev
 /// cloud's mesh has at most 10.8 % of its area unsupported (the noisy differential carrier,
 /// whose volume is within 4 %), the next 3.1 %; the noisy thin-walled trays, channels,
-/// brackets and unions at 2 mm walls, whose volumes swelled by 200–650 %, have 20–31 %.
+/// brackets and unions at 2 mm walls, whose volumes swelled by 200–650 %, have 20–32 %.
 pub const SUPPORT_REACH: Real = 5.0;
 
 /// The fraction of `mesh`'s area on faces whose centre lies within `reach` metres of one of
