@@ -50,7 +50,11 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
         plane: None,
         target: None,
     };
-    let ScenePlan { plan, observed, .. } = match plan_views(
+    let ScenePlan {
+        plan,
+        observed,
+        scene,
+    } = match plan_views(
         &input,
         &PlanOptions::default(),
         &SceneOptions::default(),
@@ -60,6 +64,11 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
         Err(e) => return Some(format!("no plan: {e}")),
     };
     let grasp = &plan.grasp.grasp;
+    // A grasp whose closure does not survive the robustness trials says it may slip: on the
+    // dev scenes every such grasp dropped the object in the physics check.
+    let fragile = grasp.robustness.is_some_and(|r| !r.force_closure_kept);
+    let warned = (scene.iter().flat_map(|s| &s.warnings)).any(|w| w.contains("may slip"));
+    assert_eq!(warned, fragile, "{id}: a fragile grasp warns, and only one");
     let diagonal = object["diagonal"].as_f64().unwrap();
     let mut true_contacts = Vec::new();
     // Each contact's distance to the true surface, mm, and whether the answer said it was

@@ -236,6 +236,17 @@ fn scene_plan(plan: Plan, mut scene: Option<SceneReport>, workspace: &Workspace)
                 observed.len()
             ));
         }
+        if let Some(r) = grasp
+            .robustness
+            .filter(|r| r.trials > 0 && !r.force_closure_kept)
+        {
+            report.warnings.push(format!(
+                "the grasp loses force closure when a contact moves {:.0} mm or its normal \
+                 turns {:.0}°: it may slip",
+                1e3 * r.displacement,
+                r.normal_tilt.to_degrees()
+            ));
+        }
     }
     ScenePlan {
         plan,
