@@ -138,7 +138,7 @@ fn measured() -> (f64, f64, f64, f64) {
     (median_one, worst_one, median_two, worst_two)
 }
 
-/// A regression guard at the level measured (medians 23.4 % and 14.6 %; 20.8 % and 16.2 %
+/// A regression guard at the level measured (medians 21.3 % and 14.6 %; 20.8 % and 16.2 %
 /// before each view's points were smoothed, which trades a little of the one-view volume for
 /// a mesh on the true surface where the camera saw it): the bounds below are not met
 /// yet.

@@ -6,12 +6,13 @@ use kiddo::SquaredEuclidean;
 use super::mirror_plane::{MirrorSearch, mirror_plane};
 use super::point_noise::point_noise;
 use super::range_image::RangeImage;
+use super::round_sections::round_section_offset;
 use super::shadow_volume::shadow_volume;
 use super::surface_smoothing::smooth_surface;
 use super::table_footprint::table_footprint;
 use super::table_frame::TableFrame;
 use super::{Completion, CompletionError, CompletionKind, CompletionOptions, ObservedView};
-use crate::geometry::{Plane, Point, PointCloud, Real, bounding_box, kd_tree};
+use crate::geometry::{Plane, Point, PointCloud, Real, Vector, bounding_box, kd_tree};
 
 /// Completes the object the views show on `support` (its normal toward the object).
 ///
@@ -108,8 +109,28 @@ pub fn complete(
         score_points: options.score_points,
         max_violation: options.max_violation,
     };
-    let mirror =
+    let mut mirror =
         mirror_plane(&observed, &tree, &search).filter(|m| m.overlap >= options.min_overlap);
+    let seen_free = |q: &Point| {
+        all_images
+            .iter()
+            .any(|image| image.sees_through(q, free_margin))
+    };
+    // The overlap puts the plane near a round object's rim: it is moved to the centres of the
+    // round sections, when the views' free space allows.
+    if let Some(m) = mirror.as_mut() {
+        let max_shift = options.max_round_shift * extent_along(&observed, &m.plane.normal());
+        let shift = round_section_offset(&raw, &frame, &m.plane, options.round_noise * noise)
+            .filter(|s| s.abs() <= max_shift);
+        if let Some(plane) = shift.and_then(|s| m.plane.shifted(s)) {
+            let violating = (observed.iter())
+                .filter(|p| seen_free(&plane.reflect(p)))
+                .count();
+            if violating as Real <= options.max_violation * observed.len() as Real {
+                m.plane = plane;
+            }
+        }
+    }
     let keep = options.keep_spacing * spacing;
     let far_from_observed = |q: &Point| {
         let nearest = tree
@@ -117,11 +138,6 @@ pub fn complete(
             .nearest_one::<SquaredEuclidean<f64>>()
             .execute();
         nearest.distance > keep * keep
-    };
-    let seen_free = |q: &Point| {
-        all_images
-            .iter()
-            .any(|image| image.sees_through(q, free_margin))
     };
     let (completed, kind): (Vec<Point>, CompletionKind) = if let Some(mirror) = &mirror {
         let mirrored = (observed.iter())
@@ -175,4 +191,14 @@ pub fn complete(
         noise,
         spacing,
     })
+}
+
+/// The points' extent along `direction`.
+fn extent_along(points: &[Point], direction: &Vector) -> Real {
+    let (lo, hi) = (points.iter())
+        .map(|p| p.coords.dot(direction))
+        .fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), t| {
+            (lo.min(t), hi.max(t))
+        });
+    (hi - lo).max(0.0)
 }

@@ -11,6 +11,7 @@ mod observed_fraction;
 mod options;
 mod point_noise;
 mod range_image;
+mod round_sections;
 mod shadow_volume;
 mod surface_smoothing;
 mod table_footprint;

@@ -49,6 +49,12 @@ pub struct CompletionOptions {
     pub footprint_spacing: Real,
     /// Fewer object points than this are no object (default 20).
     pub min_points: usize,
+    /// A horizontal section is round when a circle fits its smoothed points within this many
+    /// noise deviations RMS (default 1) …
+    pub round_noise: Real,
+    /// … and the mirror plane moves to the round sections' centres by at most this fraction of
+    /// the points' depth along its normal (default 0.15).
+    pub max_round_shift: Real,
 }
 
 impl Default for CompletionOptions {
@@ -71,6 +77,8 @@ impl Default for CompletionOptions {
             footprint_noise: 3.0,
             footprint_spacing: 2.0,
             min_points: 20,
+            round_noise: 1.75,
+            max_round_shift: 0.15,
         }
     }
 }

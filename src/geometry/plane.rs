@@ -61,6 +61,14 @@ impl Plane {
         p - self.normal * (2.0 * self.signed_distance(p))
     }
 
+    /// The plane moved by `distance` along its normal; `None` when `distance` is not finite.
+    pub fn shifted(&self, distance: Real) -> Option<Self> {
+        distance.is_finite().then_some(Self {
+            normal: self.normal,
+            offset: self.offset - distance,
+        })
+    }
+
     /// The same plane with its sides swapped.
     pub fn flipped(&self) -> Self {
         Self {
