@@ -49,8 +49,8 @@ pub struct CompletionOptions {
     pub footprint_spacing: Real,
     /// Fewer object points than this are no object (default 20).
     pub min_points: usize,
-    /// A horizontal section is round when a circle fits its smoothed points within this many
-    /// noise deviations RMS (default 1) …
+    /// A horizontal section is round when a circle fits its measured points (before
+    /// smoothing) within this many noise deviations RMS (default 1.75) …
     pub round_noise: Real,
     /// … and the mirror plane moves to the round sections' centres by at most this fraction of
     /// the points' depth along its normal (default 0.15).
