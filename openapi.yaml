@@ -1025,7 +1025,7 @@ components:
     ObjectFields:
       description: The object's measures, shared by `AnalyzeResponse` and `GraspResponse.object`.
       type: object
-      required: [volume, center_of_mass, principal_axes, surface_area, hull_volume, convexity, mesh_confidence, supported_area, parts, convexity_gain, points_in, points_used, normals]
+      required: [volume, center_of_mass, principal_axes, surface_area, hull_volume, convexity, mesh_confidence, supported_area, warnings, parts, convexity_gain, points_in, points_used, normals]
       properties:
         volume:
           description: m³, of the reconstructed closed mesh.
@@ -1063,6 +1063,16 @@ components:
           type: number
           minimum: 0
           maximum: 1
+        thin_wall_points:
+          description: "For a cloud with normals only: the fraction of its points that have, within 1.5 sample spacings, a point behind them whose normal is opposite (both faces of a wall thinner than the mesh can resolve). From 0.1 on, `warnings` says that the volume may be off."
+          type: number
+          minimum: 0
+          maximum: 1
+        warnings:
+          description: What the measures rest on that may be wrong (walls thinner than the sampling); empty when nothing is known to be.
+          type: array
+          items:
+            type: string
         parts:
           description: Parts of the segmentation (1 when the object was not segmented).
           type: integer

@@ -204,7 +204,7 @@ fn schema_example(name: &str) -> Value {
             "allowed_touch_objects": []}),
         _ => {
             let object = serde_json::json!({"volume": 1.0, "center_of_mass": v3, "principal_axes": [v3, v3, v3],
-                "surface_area": 1.0, "hull_volume": 1.0, "convexity": 1.0, "mesh_confidence": 1.0, "supported_area": 1.0, "parts": 1, "convexity_gain": 0.0,
+                "surface_area": 1.0, "hull_volume": 1.0, "convexity": 1.0, "mesh_confidence": 1.0, "supported_area": 1.0, "warnings": [], "parts": 1, "convexity_gain": 0.0,
                 "points_in": 10, "points_used": 10, "normals": "given"});
             match name {
                 "ObjectFields" | "Object" => object,

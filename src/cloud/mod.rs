@@ -14,6 +14,7 @@ mod orient;
 mod quantization;
 mod random_reduction;
 mod smooth;
+mod thin_walls;
 
 pub use decimate::{DecimateOptions, decimate, decimation, decimation_radius};
 pub use denoise::{DenoiseOptions, denoise, long_face_vertices};
@@ -26,6 +27,7 @@ pub use random_reduction::random_reduction;
 pub use smooth::{
     SmoothOptions, Smoothed, is_noisy, noise_probe, smooth, smooth_at, smooth_at_spacing,
 };
+pub use thin_walls::{THIN_WALL_QUERIES, THIN_WALL_REACH, THIN_WALL_WARNING, thin_wall_fraction};
 
 /// Helpers for the tests of the cloud stages and of the stages after them.
 #[cfg(test)]

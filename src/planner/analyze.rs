@@ -6,8 +6,9 @@ use serde::Serialize;
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
     DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, Normals, PointAxes, SmoothOptions,
-    Smoothed, decimate, decimation, decimation_radius, denoise, interpolate, is_coarsely_quantized,
-    is_noisy, long_face_vertices, outward_normals, random_reduction, smooth, smooth_at_spacing,
+    Smoothed, THIN_WALL_QUERIES, THIN_WALL_REACH, THIN_WALL_WARNING, decimate, decimation,
+    decimation_radius, denoise, interpolate, is_coarsely_quantized, is_noisy, long_face_vertices,
+    outward_normals, random_reduction, smooth, smooth_at_spacing, thin_wall_fraction,
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
@@ -95,6 +96,12 @@ pub struct ObjectReport {
     /// Fraction of the mesh's area within a few point spacings of a point (meshes with
     /// more than 15 % unsupported are refused, but a scene's completed ones).
     pub supported_area: Real,
+    /// For a cloud with normals: the fraction of its points that face an opposite face within
+    /// 1.5 sample spacings, on walls thinner than the mesh can resolve.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub thin_wall_points: Option<Real>,
+    /// What the measures rest on that may be wrong (walls thinner than the sampling).
+    pub warnings: Vec<String>,
     /// Graspable parts (1 for objects with convexity ≥ 0.85 and for known objects, which are
     /// not segmented).
     pub parts: usize,
@@ -221,6 +228,7 @@ pub fn analyze_shape(
         mesh,
         confidence: mesh_confidence,
         supported,
+        thin_walls,
     } = built?;
     cancel.check()?;
 
@@ -244,6 +252,7 @@ pub fn analyze_shape(
         convexity: (mass.volume / hull_volume).clamp(0.0, 1.0),
         mesh_confidence,
         supported_area: supported,
+        thin_wall_points: thin_walls.as_ref().map(|t| t.fraction),
         parts: 1,
         convexity_gain: 0.0,
         points_in,
@@ -251,6 +260,7 @@ pub fn analyze_shape(
         normals,
         completion: None,
         observed_fraction: None,
+        warnings: thin_walls.iter().filter_map(ThinWalls::warning).collect(),
     };
     cancel.check()?;
     let descriptor = match &options.descriptor {
@@ -278,6 +288,29 @@ struct Built {
     confidence: Real,
     /// The fraction of the mesh's area its points support.
     supported: Real,
+    /// For a cloud with normals, its points on walls thinner than the sampling.
+    thin_walls: Option<ThinWalls>,
+}
+
+/// The points that face an opposite face within `reach` metres (a few sample spacings).
+struct ThinWalls {
+    fraction: Real,
+    reach: Real,
+}
+
+impl ThinWalls {
+    /// What the answer says when enough points lie on thin walls.
+    fn warning(&self) -> Option<String> {
+        (self.fraction >= THIN_WALL_WARNING).then(|| {
+            format!(
+                "{:.0} % of the points lie on walls thinner than {:.1} mm, finer than the \
+                 mesh can resolve: it may fill or erode them, and the volume be tens of \
+                 percent off",
+                100.0 * self.fraction,
+                1e3 * self.reach
+            )
+        })
+    }
 }
 
 /// Steps 4–6 on the cleaned cloud: decimation to n ± 5 % with eq. (1) on `hull_area`, the
@@ -448,8 +481,10 @@ fn build_mesh(
     // The mesh must follow its points both ways: the confidence asks that every point lie
     // near a face, this that every face lie near a point (issue 30: a wall closed over a
     // hollow passes the first).
+    let spacing = timings.time("mesh", || {
+        point_spacing(clean.points()).max(point_spacing(samples.points()))
+    });
     let supported = timings.time("mesh", || {
-        let spacing = point_spacing(clean.points()).max(point_spacing(samples.points()));
         supported_area(&mesh, clean.points(), SUPPORT_REACH * spacing)
     });
     let max_unsupported = mesh_options.max_unsupported_area;
@@ -459,11 +494,21 @@ fn build_mesh(
             max_unsupported,
         }));
     }
+    // Walls thinner than the samples' spacing, which neither measure above sees; told by
+    // the measured normals only (estimated ones face the way the mesh does).
+    let thin_walls = clean.normals().map(|normals| {
+        let reach = THIN_WALL_REACH * spacing;
+        let fraction = timings.time("mesh", || {
+            thin_wall_fraction(clean.points(), normals, reach, THIN_WALL_QUERIES)
+        });
+        ThinWalls { fraction, reach }
+    });
     Ok(Built {
         samples,
         mesh,
         confidence: mesh_confidence,
         supported,
+        thin_walls,
     })
 }
 
