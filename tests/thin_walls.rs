@@ -1,7 +1,8 @@
 //! Issue 30: thin-walled objects the dev set does not have — trays, U-channels, L-brackets,
-//! T-unions of plates — at wall thicknesses of 2, 4 and 8 mm, in the dev set's cloud recipes
-//! (a clean 2,000-point full cloud with normals; the same noisy, σ = 0.005 × the diagonal
-//! with 2 % outliers and no normals; 800 points with normals). The bound the issue sets: no
+//! T-unions of plates, spur gears — at wall (or tooth) thicknesses of 2, 4 and 8 mm, in the
+//! dev set's cloud recipes (a clean 2,000-point full cloud with normals; the same noisy,
+//! σ = 0.005 × the diagonal with 2 % outliers and no normals; 800 points with normals; a
+//! rescan of 3,000 points without normals). The bound the issue sets: no
 //! volume more than 20 % off unless the answer says the mesh is unsure
 //! (`low_mesh_confidence`) or warns of it (`object.warnings`).
 
@@ -14,6 +15,46 @@ use rayon::prelude::*;
 
 fn cuboid(lo: [Real; 3], hi: [Real; 3]) -> TriMesh {
     TriMesh::cuboid(Point::from(lo), Point::from(hi))
+}
+
+/// The prism of height `h` over a polygon star-shaped about the origin (counter-clockwise),
+/// its caps fanned from their centres.
+fn extruded(polygon: &[(Real, Real)], h: Real) -> TriMesh {
+    let n = polygon.len() as u32;
+    let mut vertices = vec![Point::new(0.0, 0.0, 0.0), Point::new(0.0, 0.0, h)];
+    for &(x, y) in polygon {
+        vertices.extend([Point::new(x, y, 0.0), Point::new(x, y, h)]);
+    }
+    let (bottom, top) = (|i: u32| 2 + 2 * (i % n), |i: u32| 3 + 2 * (i % n));
+    let faces = (0..n)
+        .flat_map(|i| {
+            [
+                [0, bottom(i + 1), bottom(i)],
+                [1, top(i), top(i + 1)],
+                [bottom(i), bottom(i + 1), top(i + 1)],
+                [bottom(i), top(i + 1), top(i)],
+            ]
+        })
+        .collect();
+    TriMesh::new(vertices, faces)
+}
+
+/// A spur gear 10 mm thick with 16 square teeth `t` wide, 10 mm tall, on a hub of radius
+/// 30 mm.
+fn gear(t: Real) -> TriMesh {
+    let (teeth, root, tip) = (16, 0.03, 0.04);
+    let pitch = std::f64::consts::TAU / teeth as Real;
+    let polygon: Vec<(Real, Real)> = (0..teeth)
+        .flat_map(|k| {
+            let centre = k as Real * pitch;
+            let at = |r: Real, side: Real| {
+                let a = centre + side * (t / 2.0 / r).asin();
+                (r * a.cos(), r * a.sin())
+            };
+            [at(root, -1.0), at(tip, -1.0), at(tip, 1.0), at(root, 1.0)]
+        })
+        .collect();
+    extruded(&polygon, 0.01)
 }
 
 /// The families at wall thickness `t` (metres), each a union of boxes that touch and do not
@@ -45,6 +86,7 @@ fn families(t: Real) -> Vec<(&'static str, TriMesh)> {
         ("u-channel", channel),
         ("l-bracket", bracket),
         ("t-union", union),
+        ("gear", gear(t)),
     ]
 }
 
@@ -90,10 +132,12 @@ fn confident_misses() -> Vec<String> {
             let full = full_cloud(mesh, 2_000, 1);
             let diagonal = full.bounding_box_diagonal();
             let sparse = full_cloud(mesh, 800, 2);
+            let rescan = PointCloud::new(full_cloud(mesh, 3_000, 4).points().to_vec(), None);
             let recipes = [
                 ("full", full.clone()),
                 ("noisy", common::noisy_copy(&full, diagonal, 3)),
                 ("800", sparse),
+                ("rescan", rescan.unwrap()),
             ];
             recipes.into_iter().map(move |(recipe, cloud)| {
                 let answer = analyze_shape(&cloud, &AnalyzeOptions::default(), &Cancel::new());
@@ -153,9 +197,10 @@ fn confident_misses() -> Vec<String> {
     failures
 }
 
-/// Every volume more than 20 % off is refused (the noisy 2 mm walls, for the area of their
-/// meshes that no point supports) or warned of (the clean and 800-point 2 mm walls and
-/// 800-point 4 mm ones, for their points on walls thinner than the sampling).
+/// Every volume more than 20 % off is refused (the noisy 2 mm walls and the rescanned 2 mm
+/// trays and channels, for the area of their meshes that no point supports) or warned of
+/// (the clean and 800-point 2 mm walls and 800-point 4 mm ones, for their points on walls
+/// thinner than the sampling).
 #[test]
 fn a_thin_walled_volume_far_off_is_never_answered_without_a_warning() {
     let misses = confident_misses();

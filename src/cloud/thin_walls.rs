@@ -18,10 +18,11 @@ use crate::geometry::{Point, Real, Vector, kd_tree};
 pub const THIN_WALL_REACH: Real = 1.5;
 
 /// The fraction of thin-wall points from which the answer warns that its volume may be
-/// off. Measured at a reach of 1.5 spacings: every row of `tests/thin_walls.rs` with 2 mm
-/// walls, and the 4 mm ones at 800 points, have 0.24–0.53 (among them the four that were
-/// 33–113 % off); the dev clouds with normals have at most 0.039 (the 800-point bunny), but
-/// the thin-walled shape sorter, servo horn and traffic cone at 800 points (0.18–0.58, within
+/// off. Measured at a reach of 1.5 spacings on `tests/thin_walls.rs`: the trays, channels,
+/// brackets and unions with normals and 2 mm walls, and their 4 mm ones at 800 points, have
+/// 0.24–0.53 (among them the four that were 33–113 % off); the 2 mm gear at 800 points
+/// 0.12. The dev clouds with normals have at most 0.039 (the 800-point bunny), but for the
+/// thin-walled shape sorter, servo horn and traffic cone at 800 points (0.18–0.58, within
 /// 10 % of their volumes) and the full shape sorter (0.079).
 pub const THIN_WALL_WARNING: Real = 0.1;
 
