@@ -149,12 +149,11 @@ fn held(two_views: bool) -> (usize, usize, Vec<String>) {
 }
 
 /// Grasps that hold, at least, from view a alone: a floor under what the pipeline reaches
-/// (15 of 30 measured with the views smoothed, the pieces over one footprint merged and four
-/// times the samples in a scene), far under what issue 25 asks for (27 of 30). The misses
+/// (17 of 30 measured), far under what issue 25 asks for (27 of 30). The misses
 /// are contacts on completed surface that the completion got wrong, observed contacts at the
 /// object's edges, and grasps whose closure does not survive the true normals.
 const ONE_VIEW_FLOOR: usize = 13;
-/// ... and from both views (17 of 30 measured; the issue asks for 29 of 30).
+/// ... and from both views (16 of 30 measured; the issue asks for 29 of 30).
 const TWO_VIEWS_FLOOR: usize = 15;
 
 #[test]

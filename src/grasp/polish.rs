@@ -37,6 +37,26 @@ pub(super) struct Polished {
     pub contacts: Vec<Contact>,
     pub quality: Quality,
     pub robustness: Robustness,
+    /// The states the refinement climbed through, the start first, `contacts` last.
+    pub path: Vec<(Vec<Contact>, Quality)>,
+}
+
+/// How many states of a climb, its end included, a hand that cannot take the end is tried
+/// at (evenly spaced back to the start).
+const RETREATS: usize = 6;
+
+impl Polished {
+    /// The end of the climb, then up to [`RETREATS`] − 1 earlier states evenly spaced back
+    /// to its start (the start last): where the hand may go when it cannot take the end.
+    pub fn retreats(&self) -> impl Iterator<Item = &(Vec<Contact>, Quality)> {
+        let last = self.path.len().saturating_sub(1);
+        let tries = RETREATS.min(self.path.len());
+        let mut at: Vec<usize> = (0..tries)
+            .map(|k| last - (k * last).div_ceil((tries - 1).max(1)))
+            .collect();
+        at.dedup();
+        at.into_iter().map(|i| &self.path[i])
+    }
 }
 
 /// Refines every candidate (in parallel) with `quality_of` the search's scoring, and ranks
@@ -69,6 +89,7 @@ pub(super) fn polish(
                     contacts: refined.contacts,
                     quality: refined.quality,
                     robustness,
+                    path: refined.path,
                 },
             )
         })
@@ -81,4 +102,53 @@ pub(super) fn polish(
             .then(i.cmp(j))
     });
     polished.into_iter().map(|(_, p)| p).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Point, Vector};
+
+    /// A polished candidate whose climb went through `states` states, state k of eps k.
+    fn climbed(states: usize) -> Polished {
+        let path: Vec<(Vec<Contact>, Quality)> = (0..states)
+            .map(|k| {
+                let contact = Contact::new(Point::new(k as f64, 0.0, 0.0), Vector::x());
+                let quality = Quality {
+                    eps: k as f64,
+                    ..Quality::NONE
+                };
+                (vec![contact], quality)
+            })
+            .collect();
+        let (contacts, quality) = path[states - 1].clone();
+        Polished {
+            sample: 0,
+            part: 0,
+            contacts,
+            quality,
+            robustness: Robustness {
+                min_quality: 0.0,
+                force_closure_kept: true,
+                displacement: 0.002,
+                normal_tilt: 0.0,
+                trials: 0,
+            },
+            path,
+        }
+    }
+
+    fn retreat_eps(p: &Polished) -> Vec<f64> {
+        p.retreats().map(|(_, q)| q.eps).collect()
+    }
+
+    #[test]
+    fn the_retreats_run_from_the_end_back_to_the_start_evenly() {
+        assert_eq!(retreat_eps(&climbed(1)), [0.0]);
+        assert_eq!(retreat_eps(&climbed(3)), [2.0, 1.0, 0.0]);
+        assert_eq!(retreat_eps(&climbed(11)), [10.0, 8.0, 6.0, 4.0, 2.0, 0.0]);
+        let long = retreat_eps(&climbed(40));
+        assert_eq!(long.len(), RETREATS);
+        assert_eq!((long[0], long[RETREATS - 1]), (39.0, 0.0));
+    }
 }

@@ -49,6 +49,9 @@ pub struct Refined {
     pub quality: Quality,
     /// eps_L1 evaluations spent.
     pub trials: usize,
+    /// The contacts the climb went through, with their qualities: the start, then the
+    /// contacts after each sweep that moved one, the last being `contacts`.
+    pub path: Vec<(Vec<Contact>, Quality)>,
 }
 
 /// Climbs `contacts` (a force-closure set of quality `quality` on the part whose rays and
@@ -66,6 +69,7 @@ pub fn refine_contacts(
         contacts: contacts.to_vec(),
         quality,
         trials: 0,
+        path: vec![(contacts.to_vec(), quality)],
     };
     if !quality.force_closure {
         return best;
@@ -114,8 +118,9 @@ pub fn refine_contacts(
                 improved = true;
             }
         }
-        if !improved {
-            step /= 2.0;
+        match improved {
+            true => best.path.push((best.contacts.clone(), best.quality)),
+            false => step /= 2.0,
         }
     }
     best
@@ -219,6 +224,14 @@ mod tests {
             again, refined.quality,
             "the quality reported is the contacts'"
         );
+        // The path climbs from the start to the end, each state scored as it is.
+        let (first, last) = (&refined.path[0], &refined.path[refined.path.len() - 1]);
+        assert_eq!((&first.0[..], first.1), (&t_shape[..], start));
+        assert_eq!((&last.0, last.1), (&refined.contacts, refined.quality));
+        for pair in refined.path.windows(2) {
+            assert!(pair[1].1.eps > pair[0].1.eps);
+            assert_eq!(eps(&pair[1].0), pair[1].1);
+        }
     }
 
     #[test]

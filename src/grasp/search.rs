@@ -390,7 +390,8 @@ pub fn plan_grasp_in(
     if options.polish > 0 && s.quality.force_closure {
         // The chosen sample and the best other force-closure ones the blocks computed,
         // refined and ranked by robustness (issue 30; docs/method.md, *Grasp search*); the
-        // first whose hand is feasible is the answer.
+        // first whose hand is feasible is the answer, or a state on a climb the hand could
+        // not follow to its end.
         let mut others: Vec<usize> = (0..samples.len())
             .filter(|&i| i != index && samples[i].quality.force_closure)
             .collect();
@@ -416,23 +417,53 @@ pub fn plan_grasp_in(
             })
             .collect();
         let mut polished = polish(&candidates, &part_rays, &surfaces, &quality_of, options);
+        let floor = workspace.unobserved(contacts.as_slice());
         if !workspace.is_free() {
             // In a scene, grasps on observed surface first (a stable sort keeps the ranking),
             // and none that refinement moved onto more completed surface than the sample
             // chosen had: then the sample itself is the answer.
             polished.sort_by_key(|p| workspace.unobserved(&p.contacts));
-            let floor = workspace.unobserved(contacts.as_slice());
             polished.retain(|p| workspace.unobserved(&p.contacts) <= floor);
         }
+        // Each candidate in rank order: the end of its climb if the hand takes it, else the
+        // latest earlier state the hand takes. The first end taken stops the walk; the best
+        // state taken (fewest contacts on completed surface, then closure kept under the
+        // perturbations, then eps) is the answer.
+        let mut best = None;
         for p in polished {
-            let Some(fingers) = Fingers::from_slice(&p.contacts) else {
+            let reached = p
+                .retreats()
+                .enumerate()
+                .find_map(|(k, (contacts, quality))| {
+                    let fingers = Fingers::from_slice(contacts)?;
+                    let hand = configure(&fingers, &mut stats);
+                    let admitted = workspace.unobserved(contacts) <= floor;
+                    (admitted && feasible(&fingers, &hand)).then_some((k, fingers, *quality, hand))
+                });
+            let Some((k, fingers, quality, hand)) = reached else {
                 continue;
             };
-            let refined_hand = configure(&fingers, &mut stats);
-            if feasible(&fingers, &refined_hand) {
-                answer = (p.sample, p.part, fingers, p.quality, refined_hand);
+            let kept = match k {
+                0 => p.robustness.force_closure_kept,
+                _ => {
+                    robustness(fingers.as_slice(), &quality_of, &options.robustness)
+                        .force_closure_kept
+                }
+            };
+            let rank = (
+                std::cmp::Reverse(workspace.unobserved(fingers.as_slice())),
+                kept,
+                quality.eps,
+            );
+            if best.as_ref().is_none_or(|(r, _)| rank > *r) {
+                best = Some((rank, (p.sample, p.part, fingers, quality, hand)));
+            }
+            if k == 0 {
                 break;
             }
+        }
+        if let Some((_, taken)) = best {
+            answer = taken;
         }
     }
     let first = grasp_of(&answer.2, answer.3, answer.4);
