@@ -2,8 +2,9 @@
 //! paper needed about 4.3 s for these stages), and meshing 2,000 points (≤ 30 ms), with the
 //! Delaunay tetrahedralization alone, five points removed from it in place (with the rebuild it
 //! replaced beside it), and the convex hull of 10,000 points (with parry's, which ours
-//! replaced, beside it, and the widening by the normals), a noisy mesh moved onto its points;
-//! and issue 5's whole grasp for 10,000-point clouds.
+//! replaced, beside it, and the widening by the normals), a noisy mesh moved onto its points,
+//! the mesh's supported area and the points on thin walls (issue 30); and issue 5's whole
+//! grasp for 10,000-point clouds.
 //! Run with `cargo bench --bench analyze`.
 //!
 //! The clouds are drawn uniformly from the dev duck's and the dev mug's true meshes
@@ -16,14 +17,17 @@ mod common;
 use std::hint::black_box;
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
-use graspd::cloud::{SmoothOptions, smooth};
+use graspd::cloud::{
+    SmoothOptions, THIN_WALL_QUERIES, THIN_WALL_REACH, smooth, thin_wall_fraction,
+};
 use graspd::geometry::{
     Delaunay3, NormalHullOptions, Point, PointCloud, convex_hull, convex_hull_with_sources,
-    normal_hull, surface_sample,
+    normal_hull, point_spacing, surface_sample,
 };
 use graspd::planner::{AnalyzeOptions, Cancel, PlanOptions, analyze, plan};
 use graspd::reconstruct::{
-    ReconstructOptions, Tetrahedralization, UnbiasOptions, reconstruct, unbias,
+    ReconstructOptions, SUPPORT_REACH, Tetrahedralization, UnbiasOptions, reconstruct,
+    supported_area, unbias,
 };
 
 fn benches(c: &mut Criterion) {
@@ -92,6 +96,26 @@ fn benches(c: &mut Criterion) {
                 },
                 BatchSize::SmallInput,
             )
+        });
+        // The two checks of a mesh against its points (docs/method.md, *Mesh*): the area near
+        // a point, and the points on walls thinner than the samples' spacing.
+        let samples = common::cloud(&format!("objects/{id}/full.ply"));
+        let spacing = point_spacing(samples.points());
+        let clean = analyze(&dense, &AnalyzeOptions::default(), &Cancel::new());
+        let clean = clean.expect("a mesh").mesh;
+        group.bench_function(format!("supported area {id}, 10000 points"), |b| {
+            b.iter(|| supported_area(&clean, black_box(dense.points()), SUPPORT_REACH * spacing))
+        });
+        let normals = dense.normals().expect("samples have normals");
+        group.bench_function(format!("thin walls {id}, 10000 points"), |b| {
+            b.iter(|| {
+                thin_wall_fraction(
+                    black_box(dense.points()),
+                    normals,
+                    THIN_WALL_REACH * spacing,
+                    THIN_WALL_QUERIES,
+                )
+            })
         });
         let noisy = common::cloud(&format!("objects/{id}/noisy.ply"));
         group.bench_function(format!("smooth {id}, 2000 noisy points"), |b| {
