@@ -378,6 +378,28 @@ async fn a_complex_object_shows_the_parts_the_api_cut_it_into() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_thin_walled_object_shows_the_warning_the_api_gives() {
+    let _one = ONE_BROWSER.lock().await;
+    let server = TestServer::start(|_| {}).await;
+    // 800 points of the shape sorter: its walls are thinner than their spacing.
+    let file = data_path("objects/shape_sorter/sparse.ply");
+    let (browser, expected) = shown_as_a_user_would(&server, &file, "", PAGE_QUERY).await;
+    let object = &expected["object"];
+    let fraction = object["thin_wall_points"].as_f64().expect("measured");
+    let shown = shown_number(&browser.text("#n-thin_wall_points").await);
+    assert!(
+        (shown - fraction).abs() <= 5e-4,
+        "shown {shown}, answered {fraction}"
+    );
+    let warning = object["warnings"][0].as_str().expect("a thin-wall warning");
+    assert!(warning.contains("thinner than"), "{warning}");
+    let listed = browser.text("#warnings").await;
+    assert!(listed.contains(warning), "{listed}");
+    browser.stop().await;
+    server.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_parallel_gripper_lists_its_candidates_best_first() {
     let _one = ONE_BROWSER.lock().await;
     let server = TestServer::start(|_| {}).await;

@@ -215,6 +215,7 @@ function showNumbers(rows, timings, warnings) {
 function warningsOf(answer, object, grasp, threshold) {
   const list = Array.isArray(answer.warnings) ? [...answer.warnings] : [];
   if (answer.scene && Array.isArray(answer.scene.warnings)) list.push(...answer.scene.warnings);
+  if (Array.isArray(object.warnings)) list.push(...object.warnings);
   if (grasp) {
     if (grasp.force_closure === false) list.push('no force closure: the grasp does not resist every wrench');
     else if (typeof grasp.quality === 'number' && grasp.quality < threshold) list.push(`quality ${grasp.quality.toFixed(4)} is under the threshold ${threshold}`);
@@ -271,6 +272,7 @@ function drawAnswer() {
     ['candidates_found', 'candidates found', answer.candidates ? `${answer.candidates.found} of ${answer.candidates.requested}` : undefined],
     ['mesh_confidence', 'mesh confidence', object.mesh_confidence],
     ['supported_area', 'supported area', object.supported_area],
+    ['thin_wall_points', 'points on thin walls', object.thin_wall_points],
     ['completion', 'completion', object.completion], ['observed_fraction', 'observed fraction', object.observed_fraction],
     ['viewpoint', 'viewpoint in the file', viewerState.viewpoint ?? undefined],
     ['viewpoints_known', 'viewpoint used', answer.scene ? answer.scene.viewpoints_known : undefined],
