@@ -99,8 +99,8 @@ fn benches(c: &mut Criterion) {
         });
         // The two checks of a mesh against its points (docs/method.md, *Mesh*): the area near
         // a point, and the points on walls thinner than the samples' spacing.
-        let samples = common::cloud(&format!("objects/{id}/full.ply"));
-        let spacing = point_spacing(samples.points());
+        let cloud = common::cloud(&format!("objects/{id}/full.ply"));
+        let spacing = point_spacing(cloud.points());
         let clean = analyze(&dense, &AnalyzeOptions::default(), &Cancel::new());
         let clean = clean.expect("a mesh").mesh;
         group.bench_function(format!("supported area {id}, 10000 points"), |b| {
@@ -121,7 +121,6 @@ fn benches(c: &mut Criterion) {
         group.bench_function(format!("smooth {id}, 2000 noisy points"), |b| {
             b.iter(|| smooth(black_box(&noisy), &SmoothOptions::default()))
         });
-        let cloud = common::cloud(&format!("objects/{id}/full.ply"));
         group.bench_function(format!("mesh {id}, 2000 points"), |b| {
             b.iter(|| reconstruct(black_box(&cloud), &ReconstructOptions::default()))
         });
