@@ -52,6 +52,7 @@ paths:
         - $ref: '#/components/parameters/mu'
         - $ref: '#/components/parameters/samples'
         - $ref: '#/components/parameters/threshold'
+        - $ref: '#/components/parameters/stop'
         - $ref: '#/components/parameters/seed'
         - $ref: '#/components/parameters/learn'
         - $ref: '#/components/parameters/graspInclude'
@@ -667,7 +668,7 @@ components:
     threshold:
       name: threshold
       in: query
-      description: Stop at the first grasp whose eps_L1 reaches this; `inf` runs all samples and returns the best.
+      description: The quality a grasp is held to. With `stop=threshold` the search stops at the first grasp whose eps_L1 reaches it (`inf` never stops early); a grasp adapted from experience must reach 0.8 × min(this, the stored quality).
       schema:
         oneOf:
           - type: number
@@ -675,6 +676,14 @@ components:
           - type: string
             enum: [inf]
         default: 0.15
+    stop:
+      name: stop
+      in: query
+      description: When the search stops. `samples` scores all N samples and answers the best refined grasp; `threshold` is the paper's rule, stopping at the first feasible grasp whose eps_L1 reaches `threshold`.
+      schema:
+        type: string
+        enum: [samples, threshold]
+        default: samples
     seed:
       name: seed
       in: query

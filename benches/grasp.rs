@@ -1,7 +1,8 @@
 //! Benchmarks of the grasp stage (issue #5): one scored triplet (Algorithm 1 + eps_L1), the
-//! eps_L1 of a triplet alone, and the whole search on a convex and a complex true mesh.
+//! eps_L1 of a triplet alone, and the whole search on a convex and a complex true mesh, with
+//! and without its refinement and with the paper's stopping rule.
 //!
-//! Run: `cargo bench --bench grasp`. Figures are in the README.
+//! Run: `cargo bench --bench grasp`. Figures are in docs/benchmarks.md.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -11,8 +12,8 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use graspd::geometry::{MassProperties, TriMesh};
 use graspd::grasp::{
-    ContactSurface, GraspOptions, HandKind, ObjectFrame, SurfaceRays, plan_grasp, sample_triplet,
-    score_contacts,
+    ContactSurface, GraspOptions, HandKind, ObjectFrame, StopRule, SurfaceRays, plan_grasp,
+    sample_triplet, score_contacts,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -60,16 +61,24 @@ fn whole_search(c: &mut Criterion) {
         for (name, options) in [
             ("default", GraspOptions::default()),
             (
-                "all_400",
+                // The paper's stop at the first grasp over the threshold.
+                "paper_stop",
                 GraspOptions {
-                    threshold: f64::INFINITY,
+                    stop: StopRule::Threshold,
                     ..GraspOptions::default()
                 },
             ),
             (
-                "all_400_no_hand",
+                // The sampler alone: the difference to `default` is the refinement's cost.
+                "no_refinement",
                 GraspOptions {
-                    threshold: f64::INFINITY,
+                    polish: 0,
+                    ..GraspOptions::default()
+                },
+            ),
+            (
+                "no_hand",
+                GraspOptions {
                     hand: HandKind::None,
                     ..GraspOptions::default()
                 },

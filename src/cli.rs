@@ -15,7 +15,7 @@ use serde_json::{Value, json};
 
 use crate::descriptor::DescriptorOptions;
 use crate::geometry::{DISCARDED_NORMALS, Plane, Point, View};
-use crate::grasp::{ContactModel, GraspOptions, HandKind, MAX_CANDIDATES};
+use crate::grasp::{ContactModel, GraspOptions, HandKind, MAX_CANDIDATES, StopRule};
 use crate::gripper::{GripperTable, choose_gripper, collision_solids, moveit_grasp, with_gripper};
 use crate::io::{CloudFormat, MeshFormat, read_views_file, write_mesh};
 use crate::planner::{
@@ -292,6 +292,15 @@ enum Contact {
     Soft,
 }
 
+/// When `graspd grasp`'s search stops.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Stop {
+    /// After all samples, answering the best.
+    Samples,
+    /// At the first grasp reaching --threshold (the paper's rule).
+    Threshold,
+}
+
 #[derive(Debug, clap::Args)]
 struct GraspArgs {
     /// The cloud: .json, .ply, .pcd, .xyz or .txt; several files are views of one scene.
@@ -314,9 +323,12 @@ struct GraspArgs {
     /// Triplets sampled at most (N).
     #[arg(long, default_value_t = 400)]
     samples: usize,
-    /// Stop at the first grasp whose eps_L1 reaches this.
+    /// With --stop threshold, stop at the first grasp whose eps_L1 reaches this.
     #[arg(long, default_value_t = 0.15)]
     threshold: f64,
+    /// When the search stops.
+    #[arg(long, value_enum, default_value_t = Stop::Samples)]
+    stop: Stop,
     /// The hand to configure: barrett (default), parallel (a two-finger gripper), none.
     #[arg(long, value_enum)]
     hand: Option<Hand>,
@@ -353,6 +365,10 @@ fn run_grasp(args: GraspArgs) -> Result<Value, String> {
         mu: args.mu,
         samples: args.samples,
         threshold: args.threshold,
+        stop: match args.stop {
+            Stop::Samples => StopRule::Samples,
+            Stop::Threshold => StopRule::Threshold,
+        },
         seed: args.seed,
         contact: match args.contact {
             Contact::Point => ContactModel::Point,

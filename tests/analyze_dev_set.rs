@@ -83,11 +83,6 @@ fn table(kind: &str) -> Vec<Row> {
     rows
 }
 
-fn median(mut values: Vec<f64>) -> f64 {
-    values.sort_by(f64::total_cmp);
-    values[values.len() / 2]
-}
-
 #[test]
 fn full_clouds_give_closed_meshes_within_the_bounds() {
     let rows = table("full");
@@ -125,7 +120,7 @@ fn full_clouds_give_closed_meshes_within_the_bounds() {
         "hull off by over 2 %: {hull_outside:?}"
     );
     assert!(outside.is_empty(), "outside the bounds: {outside:?}");
-    let median_volume = median(rows.iter().map(|r| r.volume.abs()).collect());
+    let median_volume = common::median(rows.iter().map(|r| r.volume.abs()).collect());
     eprintln!("median volume error {median_volume:.4}");
     assert!(median_volume <= 0.01);
 }
@@ -151,7 +146,7 @@ fn full_clouds_without_normals_keep_the_volume() {
         }
         errors.push(row.volume.abs());
     }
-    let median_error = median(errors.clone());
+    let median_error = common::median(errors.clone());
     let over_six = errors.iter().filter(|e| **e > 0.06).count();
     eprintln!(
         "full without normals: outside 3 %: {outside:?}; over 6 %: {over_six}; median volume error {median_error:.4}"
@@ -174,7 +169,7 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
         .collect();
     eprintln!(
         "noisy outside the bounds: {outside:?}; median volume error {:.4}",
-        median(rows.iter().map(|r| r.volume.abs()).collect())
+        common::median(rows.iter().map(|r| r.volume.abs()).collect())
     );
     assert!(rows.iter().all(|r| r.closed));
     // The walls of the shape sorter and the servo horn are 4 noise deviations thick (0.5 % of
@@ -185,7 +180,7 @@ fn noisy_clouds_keep_the_volume_within_six_percent() {
     // moved onto their points (`reconstruct::unbias`): median 1.9 % -> 1.2 %, the carrier
     // -3.9 %, the servo horn, whose 35 holes the noise fills, +5.7 %.
     assert!(outside.is_empty(), "{outside:?}");
-    assert!(median(rows.iter().map(|r| r.volume.abs()).collect()) <= 0.015);
+    assert!(common::median(rows.iter().map(|r| r.volume.abs()).collect()) <= 0.015);
 }
 
 #[test]
@@ -213,7 +208,7 @@ fn noisy_copies_drawn_anew_keep_the_volume_within_six_percent() {
             errors.push(row.volume.abs());
         }
     }
-    let median_error = median(errors);
+    let median_error = common::median(errors);
     eprintln!(
         "noisy copies outside the bounds: {} of 60 {outside:?}; median volume error {median_error:.4}",
         outside.len()

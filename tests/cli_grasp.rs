@@ -1,5 +1,5 @@
 //! `graspd grasp --include moveit,hand_solids` on a file, and `analyze` refusing both: the
-//! command line gives what the HTTP answer gives.
+//! command line gives what the HTTP answer gives. `--stop` chooses the search's stopping rule.
 
 use std::process::{Command, Output};
 
@@ -59,4 +59,45 @@ fn analyze_refuses_what_only_a_grasp_has() {
             "{stderr}"
         );
     }
+}
+
+/// The answer's contacts and quality for `stop` and `threshold` on the box's full cloud.
+fn answer_with(stop: &str, threshold: &str) -> Value {
+    let cloud = data("objects/prim_box/full.ply");
+    let output = graspd(&[
+        "grasp",
+        &cloud,
+        "--hand",
+        "none",
+        "--samples",
+        "64",
+        "--stop",
+        stop,
+        "--threshold",
+        threshold,
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let answer: Value = serde_json::from_slice(&output.stdout).expect("JSON on stdout");
+    answer["grasp"].clone()
+}
+
+#[test]
+fn the_threshold_rule_stops_early_and_never_with_an_unreachable_threshold() {
+    let all = answer_with("samples", "0.01");
+    // Never stopping early, the paper's rule scores all samples too: the same answer.
+    assert_eq!(answer_with("threshold", "inf"), all);
+    // A threshold the first block reaches stops there, with another answer.
+    assert_ne!(answer_with("threshold", "0.01"), all);
+    let output = graspd(&[
+        "grasp",
+        &data("objects/prim_box/full.ply"),
+        "--stop",
+        "first",
+    ]);
+    assert!(!output.status.success());
+    assert!(String::from_utf8_lossy(&output.stderr).contains("--stop"));
 }

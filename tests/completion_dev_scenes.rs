@@ -94,11 +94,6 @@ fn volume_error(views: &[ObservedView], truth: f64) -> (f64, CompletionKind) {
     }
 }
 
-fn median(mut values: Vec<f64>) -> f64 {
-    values.sort_by(f64::total_cmp);
-    values[values.len() / 2]
-}
-
 /// Every dev object's volume errors (one view, two views) with the kinds, printed as a table;
 /// the medians and the worst of the absolute errors.
 fn measured() -> (f64, f64, f64, f64) {
@@ -127,7 +122,7 @@ fn measured() -> (f64, f64, f64, f64) {
     let twos: Vec<f64> = rows.iter().map(|r| r.3.abs()).collect();
     let worst = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
     let (worst_one, worst_two) = (worst(&ones), worst(&twos));
-    let (median_one, median_two) = (median(ones), median(twos));
+    let (median_one, median_two) = (common::median(ones), common::median(twos));
     println!(
         "one view: median {:.1} %, worst {:.1} %; two views: median {:.1} %, worst {:.1} %",
         100.0 * median_one,

@@ -11,6 +11,7 @@ use parry3d_f64::shape::TriMesh as ParryMesh;
 #[test]
 fn every_full_cloud_gets_a_force_closure_grasp_on_the_true_surface() {
     let mut rows = Vec::new();
+    let (mut answered, mut reference) = (Vec::new(), Vec::new());
     for object in common::objects() {
         let id = object["id"].as_str().unwrap();
         let cloud = common::cloud(&format!("objects/{id}/full.ply"));
@@ -44,6 +45,14 @@ fn every_full_cloud_gets_a_force_closure_grasp_on_the_true_surface() {
             "{id}: a contact is {:.4} of the diagonal off the true surface",
             worst / diagonal
         );
+        // Issue 30: force closure survives the perturbations of docs/method.md, *Robustness*.
+        let robustness = grasp.robustness.as_ref().expect("robustness");
+        assert!(
+            robustness.force_closure_kept,
+            "{id}: force closure lost under a perturbation"
+        );
+        answered.push(grasp.quality);
+        reference.push(object["reference_grasp"]["eps_l1"].as_f64().unwrap());
         let stats = &planned.grasp.stats;
         rows.push(format!(
             "{id:18} {:?} quality {:.3} fc rate {:.2} samples {} hand free {:?} off-surface {:.4}",
@@ -56,6 +65,13 @@ fn every_full_cloud_gets_a_force_closure_grasp_on_the_true_surface() {
         ));
     }
     eprintln!("{}", rows.join("\n"));
+    // Issue 30: the answers' median eps_L1 at least 0.8 × the reference grasps'.
+    let (answered, reference) = (common::median(answered), common::median(reference));
+    eprintln!("median eps {answered:.4}, reference {reference:.4}");
+    assert!(
+        answered >= 0.8 * reference,
+        "median eps {answered:.4} < 0.8 × {reference:.4}"
+    );
 }
 
 #[test]

@@ -7,7 +7,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use graspd::geometry::{Point, TriMesh, Vector};
 use graspd::grasp::{
-    Contact, GraspError, GraspOptions, GraspPlan, HandKind, ObjectFrame, plan_grasp, score_contacts,
+    Contact, GraspError, GraspOptions, GraspPlan, HandKind, ObjectFrame, StopRule, plan_grasp,
+    score_contacts,
 };
 
 fn plan(mesh: &TriMesh, options: &GraspOptions) -> GraspPlan {
@@ -57,6 +58,7 @@ fn every_dev_object_gets_a_force_closure_grasp_with_contacts_on_its_surface() {
         "object", "conv", "used", "fc_rate", "quality", "ref_eps", "hand_ok", "rejected", "ms"
     );
     let mut failures = Vec::new();
+    let (mut answered, mut paper_answered, mut reference) = (Vec::new(), Vec::new(), Vec::new());
     for object in common::objects() {
         let id = object["id"].as_str().unwrap();
         let mesh = common::true_mesh(id);
@@ -66,20 +68,16 @@ fn every_dev_object_gets_a_force_closure_grasp_with_contacts_on_its_surface() {
         let g = &plan.grasp;
         let convexity = object["convexity_ratio"].as_f64().unwrap();
         let hand = g.hand.expect("barrett hand");
-        // A full search (threshold unreachable) for the force-closure rate over all 400.
-        let full = plan_grasp(
-            &[&mesh],
-            &ObjectFrame::of(&mesh).unwrap(),
+        // The paper's rule, stopping at the first sample over the threshold, for comparison.
+        let paper = self::plan(
+            &mesh,
             &GraspOptions {
-                threshold: f64::INFINITY,
-                hand: HandKind::None,
+                stop: StopRule::Threshold,
                 ..options
             },
-            &|| false,
-        )
-        .unwrap();
+        );
         println!(
-            "{:<18} {:>6.3} {:>7} {:>8.3} {:>8.4} {:>9.4} {:>7} {:>9} {:>6.1}   (all 400: fc {:.3}, best {:.4})",
+            "{:<18} {:>6.3} {:>7} {:>8.3} {:>8.4} {:>9.4} {:>7} {:>9} {:>6.1}   (paper's stop: used {}, quality {:.4})",
             id,
             convexity,
             plan.stats.samples_used,
@@ -89,12 +87,15 @@ fn every_dev_object_gets_a_force_closure_grasp_with_contacts_on_its_surface() {
             hand.collision_free,
             plan.stats.collision_rejections,
             ms,
-            full.stats.force_closure_rate(),
-            full.grasp.quality,
+            paper.stats.samples_used,
+            paper.grasp.quality,
         );
+        paper_answered.push(paper.grasp.quality);
         if !g.force_closure {
             failures.push(format!("{id}: no force closure"));
         }
+        answered.push(g.quality);
+        reference.push(object["reference_grasp"]["eps_l1"].as_f64().unwrap());
         let diagonal = object["bounding_box"]["diagonal"].as_f64().unwrap();
         for (k, c) in g.contacts.iter().enumerate() {
             let d = distance_to_mesh(&mesh, &c.position);
@@ -110,6 +111,18 @@ fn every_dev_object_gets_a_force_closure_grasp_with_contacts_on_its_surface() {
         if convexity > 0.999 && !hand.collision_free {
             failures.push(format!("{id}: convex, but the hand collides"));
         }
+    }
+    // Issue 30: the answers' median eps_L1 at least 0.8 × the reference grasps' (the paper's
+    // stop at the first triplet over 0.15 gives 0.77×).
+    let paper = common::median(paper_answered);
+    let (answered, reference) = (common::median(answered), common::median(reference));
+    println!(
+        "median eps {answered:.4}, reference {reference:.4}: {:.3}× (paper's stop: {paper:.4}, {:.3}×)",
+        answered / reference,
+        paper / reference
+    );
+    if answered < 0.8 * reference {
+        failures.push(format!("median eps {answered:.4} < 0.8 × {reference:.4}"));
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }
@@ -152,6 +165,7 @@ fn the_search_stops_at_the_lowest_sample_that_clears_the_threshold() {
         &mesh,
         &GraspOptions {
             threshold: 0.01,
+            stop: StopRule::Threshold,
             hand: HandKind::None,
             polish: 0,
             ..GraspOptions::default()
@@ -166,6 +180,7 @@ fn the_search_stops_at_the_lowest_sample_that_clears_the_threshold() {
         &mesh,
         &GraspOptions {
             threshold: 10.0,
+            stop: StopRule::Threshold,
             hand: HandKind::None,
             polish: 0,
             ..GraspOptions::default()

@@ -203,6 +203,7 @@ async fn bad_query_parameters_get_422_naming_the_parameter() {
         ("/v1/grasp?samples=1.5", "samples"),
         ("/v1/grasp?threshold=-0.1", "threshold"),
         ("/v1/grasp?threshold=nan", "threshold"),
+        ("/v1/grasp?stop=first", "stop"),
         ("/v1/grasp?hand=robotiq", "hand"),
         ("/v1/grasp?learn=maybe", "learn"),
         ("/v1/grasp?seed=-3", "seed"),
@@ -237,7 +238,7 @@ async fn bad_query_parameters_get_422_naming_the_parameter() {
     assert_eq!(response.status(), 200);
     let response = server
         .post(
-            "/v1/grasp?mu=0.5&samples=10&threshold=inf&hand=none&learn=false&seed=4",
+            "/v1/grasp?mu=0.5&samples=10&threshold=inf&stop=threshold&hand=none&learn=false&seed=4",
             "model/ply",
             cloud,
         )

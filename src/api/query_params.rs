@@ -10,7 +10,7 @@ use axum::http::request::Parts;
 
 use super::{ApiError, PlanningQuery};
 use crate::geometry::{Plane, Point};
-use crate::grasp::{ContactModel, HandKind, MAX_CANDIDATES};
+use crate::grasp::{ContactModel, HandKind, MAX_CANDIDATES, StopRule};
 use crate::service::{
     AnalyzeRequest, ExperiencePage, GraspRequest, Include, MAX_AUDIT_PAGE, MAX_PAGE, SceneQuery,
 };
@@ -204,6 +204,7 @@ impl PlanningQuery for GraspQuery {
                 "mu",
                 "samples",
                 "threshold",
+                "stop",
                 "seed",
                 "learn",
                 "include",
@@ -237,6 +238,17 @@ impl PlanningQuery for GraspQuery {
                 return Err(ApiError::parameter(
                     "contact",
                     format!("expected point or soft, got '{other}'"),
+                ));
+            }
+        };
+        let stop = match params.0.get("stop").map(String::as_str) {
+            None => defaults.stop,
+            Some("samples") => StopRule::Samples,
+            Some("threshold") => StopRule::Threshold,
+            Some(other) => {
+                return Err(ApiError::parameter(
+                    "stop",
+                    format!("expected samples or threshold, got '{other}'"),
                 ));
             }
         };
@@ -276,8 +288,9 @@ impl PlanningQuery for GraspQuery {
                 "threshold",
                 defaults.threshold,
                 |x| x >= 0.0,
-                "a number >= 0 (inf runs all samples)",
+                "a number >= 0 (inf never stops early)",
             )?,
+            stop,
             seed: params
                 .parsed("seed", "an integer from 0 to 2^64-1")?
                 .unwrap_or(defaults.seed),

@@ -50,7 +50,7 @@ pub use hand_model::{
 pub use jaw_boxes::{HandFrame, PlacedBox, jaw_boxes};
 pub use jaw_geometry::{FRANKA_FINGER_BOXES, FingerBox, JawGeometry, MAX_FINGER_BOXES};
 pub use object_frame::ObjectFrame;
-pub use options::{GraspOptions, HandKind, MAX_CANDIDATES};
+pub use options::{GraspOptions, HandKind, MAX_CANDIDATES, StopRule};
 pub use parallel_jaw::{APPROACH_STEP, APPROACHES, CLEARANCE, parallel_config};
 pub use refine_contacts::{RefineOptions, Refined, refine_contacts};
 pub use robustness::{Robustness, RobustnessOptions, robustness};

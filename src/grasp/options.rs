@@ -22,16 +22,35 @@ pub enum HandKind {
     Parallel,
 }
 
-/// Options of [`super::plan_grasp`]. Every field's default is the paper's value.
+/// When the sampler stops (docs/method.md, *Grasp search*).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StopRule {
+    /// After all N samples: the best feasible triplets found are refined and the best
+    /// refined grasp is the answer.
+    #[default]
+    Samples,
+    /// The paper's rule (section IV-A): at the first feasible triplet whose eps_L1 reaches
+    /// [`GraspOptions::threshold`], else after all N.
+    Threshold,
+}
+
+/// Options of [`super::plan_grasp`]. Every field's default is the paper's value, except
+/// [`Self::stop`] (issue 30).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GraspOptions {
     /// Coulomb friction coefficient μ. Default 1 (section V-E: rubber-coated fingers).
     pub mu: Real,
     /// Triplets sampled at most, N, shared among the parts. Default 400 (section IV-A).
     pub samples: usize,
-    /// Stop at the first grasp whose eps_L1 reaches this. Default 0.15 (section V-E); +∞
-    /// runs all N samples and returns the best.
+    /// The quality a grasp is held to: where [`StopRule::Threshold`] stops, and what an
+    /// adapted grasp from experience must reach (docs/method.md, *Experience*). Default 0.15
+    /// (section V-E); +∞ never stops early.
     pub threshold: Real,
+    /// When the sampler stops. Default [`StopRule::Samples`]: on round objects the paper's
+    /// first triplet over the threshold is a T-shaped one just over it (docs/method.md,
+    /// *Grasp search*).
+    pub stop: StopRule,
     /// Seed of the sampler: equal requests and seeds give equal grasps. Default 0.
     pub seed: u64,
     /// Hand to configure. Default [`HandKind::Barrett`].
@@ -50,8 +69,7 @@ pub struct GraspOptions {
     /// Pad radius r of soft contacts, and how far apart two candidates' contacts must be to
     /// count as distinct, metres. Default 5 mm.
     pub pad_radius: Real,
-    /// Distinct grasps to return, best first, 1 to [`MAX_CANDIDATES`]. Default 1 (the
-    /// search stops at the first grasp that reaches the threshold).
+    /// Distinct grasps to return, best first, 1 to [`MAX_CANDIDATES`]. Default 1.
     pub candidates: usize,
     /// The jaws of [`HandKind::Parallel`]. Default the Franka Hand's.
     pub jaw: JawGeometry,
@@ -78,6 +96,7 @@ impl Default for GraspOptions {
             mu: 1.0,
             samples: 400,
             threshold: 0.15,
+            stop: StopRule::Samples,
             seed: 0,
             hand: HandKind::Barrett,
             polish: 4,

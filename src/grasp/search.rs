@@ -1,14 +1,15 @@
 //! The grasp search of paper section IV-A (docs/method.md, *Grasp search*): up to N triplets by
 //! Algorithm 1, shared among the parts in proportion to their size, each scored by eps_L1;
-//! stop at the first that reaches the threshold (and whose hand is collision-free), else take
-//! the best.
+//! by default all N are scored and the best with a feasible hand is taken; with
+//! [`StopRule::Threshold`] (the paper's) the search stops at the first that reaches the
+//! threshold (and whose hand is feasible), else takes the best.
 //!
 //! *Determinism.* Sample i draws from its own ChaCha8 stream (seed = the request's seed,
 //! stream = i), so a sample's triplet does not depend on which thread runs it or on what ran
-//! before. Samples are evaluated in parallel in fixed blocks of [`BLOCK`]; after each block
-//! the lowest index that clears the threshold wins — exactly what a sequential loop would
-//! pick — and statistics are counted up to it. The same request and seed give the same
-//! grasp on any number of threads.
+//! before. Samples are evaluated in parallel in fixed blocks of [`BLOCK`]; under the
+//! threshold rule, after each block the lowest index that clears the threshold wins —
+//! exactly what a sequential loop would pick — and statistics are counted up to it. The same
+//! request and seed give the same grasp on any number of threads.
 //!
 //! *Hand.* With [`HandKind::Barrett`], Algorithm 2 and the collision check run only for
 //! candidates that could be chosen: a candidate that collides is skipped (counted in
@@ -20,13 +21,13 @@
 //! `feasible`.
 //!
 //! *Candidates.* With `candidates` K > 1 the answer is the same first grasp as with K = 1,
-//! then every remaining sample is scored and the best others (force closure, a feasible
-//! hand, by eps_L1) are added while they are distinct from those already taken (see
-//! [`super::distinct_grasps`]), up to K.
+//! then every sample the threshold rule left is scored and the best others (force closure,
+//! a feasible hand, by eps_L1) are added while they are distinct from those already taken
+//! (see [`super::distinct_grasps`]), up to K.
 //!
 //! *Polish.* The chosen sample and the best other force-closure samples computed are refined
 //! on the surface and ranked by robustness ([`super::polish`]) before the first is answered;
-//! the sampler and its stopping rule are unchanged.
+//! the sampler is unchanged.
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -40,7 +41,7 @@ use super::error::GraspError;
 use super::grasp_plan::{Grasp, GraspPlan, HandConfig, SearchStats};
 use super::hand_model::barrett_config;
 use super::object_frame::ObjectFrame;
-use super::options::{GraspOptions, HandKind, MAX_CANDIDATES};
+use super::options::{GraspOptions, HandKind, MAX_CANDIDATES, StopRule};
 use super::parallel_jaw::{CLEARANCE, parallel_config};
 use super::polish::{Candidate, polish};
 use super::robustness::robustness;
@@ -285,6 +286,9 @@ pub fn plan_grasp_in(
     let mut chosen: Option<(usize, Option<HandConfig>)> = None;
     'blocks: for start in (0..options.samples).step_by(BLOCK) {
         run_block(start, &mut samples)?;
+        if options.stop == StopRule::Samples {
+            continue;
+        }
         for (i, &s) in samples.iter().enumerate().skip(start) {
             if let (Some(contacts), true) = (
                 s.contacts,

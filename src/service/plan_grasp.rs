@@ -5,7 +5,7 @@
 use std::sync::Arc;
 
 use crate::experience::Inserted;
-use crate::grasp::{ContactModel, GraspOptions, HandKind};
+use crate::grasp::{ContactModel, GraspOptions, HandKind, StopRule};
 use crate::gripper::{GripperDescription, choose_gripper, with_gripper};
 use crate::io::CloudFormat;
 use crate::planner::Plan;
@@ -36,8 +36,11 @@ pub struct GraspRequest {
     pub mu: f64,
     /// Triplets sampled at most, N ≥ 1. Default 400.
     pub samples: usize,
-    /// Stop at the first grasp with eps_L1 ≥ this (≥ 0, may be +∞). Default 0.15.
+    /// The quality a grasp is held to (≥ 0, may be +∞): where the threshold rule stops, and
+    /// what an adapted grasp must reach. Default 0.15.
     pub threshold: f64,
+    /// When the search stops. Default after all samples.
+    pub stop: StopRule,
     /// Seed of the random reduction and of the sampler. Default 0.
     pub seed: u64,
     /// Store what a search found in the experience table. Default true.
@@ -61,6 +64,7 @@ impl Default for GraspRequest {
             mu: 1.0,
             samples: 400,
             threshold: 0.15,
+            stop: StopRule::Samples,
             seed: 0,
             learn: true,
             robot_id: None,
@@ -103,6 +107,7 @@ impl Service {
             mu: request.mu,
             samples: request.samples,
             threshold: request.threshold,
+            stop: request.stop,
             seed: request.seed,
             contact: request.contact,
             candidates: request.candidates,

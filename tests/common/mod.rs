@@ -19,6 +19,12 @@ pub fn data_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data")
 }
 
+/// The median of `values` (the upper of the two middle ones when their count is even).
+pub fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
+}
+
 /// The ground truth, `tests/data/index.json`, parsed once per test binary.
 pub fn index() -> &'static Value {
     static INDEX: OnceLock<Value> = OnceLock::new();
