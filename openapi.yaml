@@ -1173,7 +1173,7 @@ components:
           description: Every view came with its sensor origin; when false the answer says so in `warnings`.
           type: boolean
         warnings:
-          description: What the answer rests on that the cameras did not see (unknown viewpoint, unobserved surface, contacts on completed surface, no grasp clear of the table).
+          description: What the answer rests on that the cameras did not see (unknown viewpoint, unobserved surface, contacts on completed surface, no grasp clear of the table), and a grasp that may slip (its force closure lost under 2 mm / 5° perturbations) or is weak (eps_L1 under 0.05).
           type: array
           items:
             type: string

@@ -7,7 +7,7 @@
 mod common;
 
 use graspd::geometry::{Point, Real, SurfaceRays, Vector, View};
-use graspd::grasp::{Contact, Wrench, push_primitive_wrenches};
+use graspd::grasp::{Contact, WEAK_QUALITY, Wrench, push_primitive_wrenches};
 use graspd::io::{read_mesh_file, read_views_file};
 use graspd::planner::{Cancel, PlanOptions, ScenePlan, plan_views};
 use graspd::scene::{SceneInput, SceneOptions};
@@ -69,6 +69,10 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
     let fragile = grasp.robustness.is_some_and(|r| !r.force_closure_kept);
     let warned = (scene.iter().flat_map(|s| &s.warnings)).any(|w| w.contains("may slip"));
     assert_eq!(warned, fragile, "{id}: a fragile grasp warns, and only one");
+    // A weak one says so too: on the dev scenes 2 of the 17 grasps under eps 0.05 held.
+    let weak = grasp.force_closure && grasp.quality < WEAK_QUALITY;
+    let warned = (scene.iter().flat_map(|s| &s.warnings)).any(|w| w.contains("is weak"));
+    assert_eq!(warned, weak, "{id}: a weak grasp warns, and only one");
     let diagonal = object["diagonal"].as_f64().unwrap();
     let mut true_contacts = Vec::new();
     // Each contact's distance to the true surface, mm, and whether the answer said it was
@@ -149,11 +153,11 @@ fn held(two_views: bool) -> (usize, usize, Vec<String>) {
 }
 
 /// Grasps that hold, at least, from view a alone: a floor under what the pipeline reaches
-/// (17 of 30 measured), far under what issue 25 asks for (27 of 30). The misses
+/// (18 of 30 measured), far under what issue 25 asks for (27 of 30). The misses
 /// are contacts on completed surface that the completion got wrong, observed contacts at the
 /// object's edges, and grasps whose closure does not survive the true normals.
-const ONE_VIEW_FLOOR: usize = 13;
-/// ... and from both views (16 of 30 measured; the issue asks for 29 of 30).
+const ONE_VIEW_FLOOR: usize = 16;
+/// ... and from both views (17 of 30 measured; the issue asks for 29 of 30).
 const TWO_VIEWS_FLOOR: usize = 15;
 
 #[test]

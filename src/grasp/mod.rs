@@ -53,7 +53,7 @@ pub use object_frame::ObjectFrame;
 pub use options::{GraspOptions, HandKind, MAX_CANDIDATES, StopRule};
 pub use parallel_jaw::{APPROACH_STEP, APPROACHES, CLEARANCE, parallel_config};
 pub use refine_contacts::{RefineOptions, Refined, refine_contacts};
-pub use robustness::{Robustness, RobustnessOptions, robustness};
+pub use robustness::{Robustness, RobustnessOptions, WEAK_QUALITY, robustness};
 pub use search::{BLOCK, plan_grasp, plan_grasp_in};
 pub use soft_contact::{ContactModel, DEFAULT_PAD_RADIUS, push_torsion_wrenches, torsion_limit};
 pub use triplet_sampling::{SampleFailure, sample_pair, sample_triplet};

@@ -16,6 +16,12 @@ use super::contact::Contact;
 use super::eps_l1::{Quality, tangent_basis};
 use crate::geometry::Real;
 
+/// eps_L1 below which a grasp is weak: eps is the wrench the grasp resists per unit of total
+/// finger force, so below 0.05 the fingers must press with more than 20 times the object's
+/// weight in all to hold it against gravity in every direction (docs/method.md,
+/// *Robustness*). In the physics check of the dev scenes, 2 of 17 such answers held.
+pub const WEAK_QUALITY: Real = 0.05;
+
 /// The perturbations [`robustness`] applies; the defaults are issue 30's.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RobustnessOptions {

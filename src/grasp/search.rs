@@ -44,7 +44,7 @@ use super::object_frame::ObjectFrame;
 use super::options::{GraspOptions, HandKind, MAX_CANDIDATES, StopRule};
 use super::parallel_jaw::{CLEARANCE, parallel_config};
 use super::polish::{Candidate, polish};
-use super::robustness::robustness;
+use super::robustness::{WEAK_QUALITY, robustness};
 use super::triplet_sampling::{sample_pair, sample_triplet};
 use super::workspace::Workspace;
 use crate::geometry::SurfaceRays;
@@ -408,9 +408,28 @@ pub fn plan_grasp_in(
                     .map_or(3, |c| workspace.unobserved(c.as_slice()))
             });
         }
+        let floor = workspace.unobserved(contacts.as_slice());
+        let mut wider: Vec<usize> = Vec::new();
+        if !workspace.is_free() {
+            // The best samples with one contact more on completed surface, in case no grasp
+            // at the floor keeps its closure under the perturbations.
+            wider = others
+                .iter()
+                .copied()
+                .filter(|&i| {
+                    samples[i]
+                        .contacts
+                        .is_some_and(|c| workspace.unobserved(c.as_slice()) == floor + 1)
+                })
+                .collect();
+            sort_best_first(&mut wider, &samples);
+            wider.truncate(options.polish);
+        }
         others.truncate(options.polish - 1);
+        others.retain(|i| !wider.contains(i));
         let candidates: Vec<Candidate> = std::iter::once(index)
             .chain(others)
+            .chain(wider)
             .filter_map(|i| {
                 Some(Candidate {
                     sample: i,
@@ -421,18 +440,29 @@ pub fn plan_grasp_in(
             })
             .collect();
         let mut polished = polish(&candidates, &part_rays, &surfaces, &quality_of, options);
-        let floor = workspace.unobserved(contacts.as_slice());
+        let ceiling = if workspace.is_free() {
+            floor
+        } else {
+            floor + 1
+        };
         if !workspace.is_free() {
-            // In a scene, grasps on observed surface first (a stable sort keeps the ranking),
-            // and none that refinement moved onto more completed surface than the sample
-            // chosen had: then the sample itself is the answer.
-            polished.sort_by_key(|p| workspace.unobserved(&p.contacts));
-            polished.retain(|p| workspace.unobserved(&p.contacts) <= floor);
+            // In a scene, grasps whose closure survives the perturbations first, then those
+            // that are not weak, then those on observed surface (a stable sort keeps the
+            // ranking), and none that refinement moved onto more completed surface than
+            // allowed.
+            polished.sort_by_key(|p| {
+                (
+                    !p.robustness.force_closure_kept,
+                    p.quality.eps < WEAK_QUALITY,
+                    workspace.unobserved(&p.contacts),
+                )
+            });
+            polished.retain(|p| workspace.unobserved(&p.contacts) <= ceiling);
         }
         // Each candidate in rank order: the end of its climb if the hand takes it, else the
         // latest earlier state the hand takes. The first end taken stops the walk; the best
-        // state taken (fewest contacts on completed surface, then closure kept under the
-        // perturbations, then eps) is the answer.
+        // state taken (closure kept under the perturbations, then not weak, then fewest
+        // contacts on completed surface, then eps) is the answer.
         let mut best = None;
         for p in polished {
             let reached = p
@@ -441,7 +471,7 @@ pub fn plan_grasp_in(
                 .find_map(|(k, (contacts, quality))| {
                     let fingers = Fingers::from_slice(contacts)?;
                     let hand = configure(&fingers, &mut stats);
-                    let admitted = workspace.unobserved(contacts) <= floor;
+                    let admitted = workspace.unobserved(contacts) <= ceiling;
                     (admitted && feasible(&fingers, &hand)).then_some((k, fingers, *quality, hand))
                 });
             let Some((k, fingers, quality, hand)) = reached else {
@@ -455,8 +485,9 @@ pub fn plan_grasp_in(
                 }
             };
             let rank = (
-                std::cmp::Reverse(workspace.unobserved(fingers.as_slice())),
                 kept,
+                quality.eps >= WEAK_QUALITY,
+                std::cmp::Reverse(workspace.unobserved(fingers.as_slice())),
                 quality.eps,
             );
             if best.as_ref().is_none_or(|(r, _)| rank > *r) {

@@ -12,7 +12,7 @@ use crate::completion::{
 };
 use crate::experience::ExperienceIndex;
 use crate::geometry::{Point, PointCloud, Real, View};
-use crate::grasp::{Grasp, Workspace, WorkspaceOptions};
+use crate::grasp::{Grasp, WEAK_QUALITY, Workspace, WorkspaceOptions};
 use crate::scene::{Scene, SceneInput, SceneOptions, segment_scene};
 
 /// The `scene` of an answer.
@@ -245,6 +245,14 @@ fn scene_plan(plan: Plan, mut scene: Option<SceneReport>, workspace: &Workspace)
                  turns {:.0}°: it may slip",
                 1e3 * r.displacement,
                 r.normal_tilt.to_degrees()
+            ));
+        }
+        if grasp.force_closure && grasp.quality < WEAK_QUALITY {
+            report.warnings.push(format!(
+                "the grasp is weak (eps_L1 {:.3}): to hold the object against its weight in \
+                 every direction the fingers must press with {:.0} times that weight in all",
+                grasp.quality,
+                1.0 / grasp.quality
             ));
         }
     }
