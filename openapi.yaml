@@ -1173,7 +1173,7 @@ components:
           description: Every view came with its sensor origin; when false the answer says so in `warnings`.
           type: boolean
         warnings:
-          description: What the answer rests on that the cameras did not see (unknown viewpoint, unobserved surface, contacts on completed surface, no grasp clear of the table), and a grasp that may slip (its force closure lost under 2 mm / 5° perturbations) or is weak (eps_L1 under 0.05).
+          description: What the answer rests on that the cameras did not see (unknown viewpoint, unobserved surface, contacts on completed surface, no grasp clear of the table).
           type: array
           items:
             type: string
@@ -1413,6 +1413,11 @@ components:
           oneOf:
             - $ref: '#/components/schemas/Robustness'
             - type: 'null'
+        warnings:
+          description: What may make the grasp fail. "may slip" when its force closure is lost under the 2 mm / 5° perturbations of `robustness`. "weak" when its eps_L1 is under 0.05, with the total finger force it needs in multiples of the object's weight. Empty when neither holds.
+          type: array
+          items:
+            type: string
     Robustness:
       description: |
         How well the grasp's force closure survives the errors of a real mesh and hand: eps_L1

@@ -20,7 +20,7 @@ use crate::gripper::{GripperTable, choose_gripper, collision_solids, moveit_gras
 use crate::io::{CloudFormat, MeshFormat, read_views_file, write_mesh};
 use crate::planner::{
     Analysis, AnalyzeOptions, Cancel, PlanOptions, ScenePlan, analyze_views_segmented, grasp_json,
-    plan_views,
+    grasps_json, plan_views,
 };
 use crate::scene::{SceneInput, SceneOptions};
 
@@ -403,7 +403,7 @@ fn run_grasp(args: GraspArgs) -> Result<Value, String> {
         "experience_id": null,
         "stored": false,
         "grasp": grasp_json(&plan.grasp.grasp, observed.as_deref()),
-        "grasps": plan.grasp.grasps,
+        "grasps": grasps_json(&plan.grasp.grasps, observed.as_deref()),
         "candidates": {"requested": args.candidates, "found": plan.grasp.grasps.len()},
         "gripper": gripper.name,
         "object": plan.analysis.object,

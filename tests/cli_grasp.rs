@@ -1,5 +1,6 @@
 //! `graspd grasp --include moveit,hand_solids` on a file, and `analyze` refusing both: the
-//! command line gives what the HTTP answer gives. `--stop` chooses the search's stopping rule.
+//! command line gives what the HTTP answer gives. `--stop` chooses the search's stopping rule;
+//! `grasp.warnings` says when a grasp is weak or may slip.
 
 use std::process::{Command, Output};
 
@@ -100,4 +101,25 @@ fn the_threshold_rule_stops_early_and_never_with_an_unreachable_threshold() {
     ]);
     assert!(!output.status.success());
     assert!(String::from_utf8_lossy(&output.stderr).contains("--stop"));
+}
+
+#[test]
+fn a_weak_or_slipping_grasp_says_so_and_a_sound_one_does_not() {
+    let cloud = data("objects/prim_sphere/full.ply");
+    for (mu, weak) in [("0.1", true), ("1", false)] {
+        let output = graspd(&["grasp", &cloud, "--hand", "none", "--mu", mu]);
+        assert!(output.status.success());
+        let answer: Value = serde_json::from_slice(&output.stdout).expect("JSON on stdout");
+        let grasp = &answer["grasp"];
+        let said = |what: &str| {
+            (grasp["warnings"].as_array().unwrap().iter())
+                .any(|w| w.as_str().unwrap().contains(what))
+        };
+        // Friction 0.1 on a ball: eps_L1 0.045, and 5° tilts leave the narrow cones.
+        assert_eq!(grasp["quality"].as_f64().unwrap() < 0.05, weak, "mu {mu}");
+        assert_eq!(said("is weak"), weak, "mu {mu}: {grasp}");
+        let slips = grasp["robustness"]["force_closure_kept"] == false;
+        assert_eq!(said("may slip"), slips, "mu {mu}: {grasp}");
+        assert_eq!(answer["grasps"][0], *grasp);
+    }
 }

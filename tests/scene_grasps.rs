@@ -53,7 +53,7 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
     let ScenePlan {
         plan,
         observed,
-        scene,
+        scene: _,
     } = match plan_views(
         &input,
         &PlanOptions::default(),
@@ -67,11 +67,11 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
     // A grasp whose closure does not survive the robustness trials says it may slip: on the
     // dev scenes every such grasp dropped the object in the physics check.
     let fragile = grasp.robustness.is_some_and(|r| !r.force_closure_kept);
-    let warned = (scene.iter().flat_map(|s| &s.warnings)).any(|w| w.contains("may slip"));
+    let warned = grasp.warnings().iter().any(|w| w.contains("may slip"));
     assert_eq!(warned, fragile, "{id}: a fragile grasp warns, and only one");
     // A weak one says so too: on the dev scenes 2 of the 17 grasps under eps 0.05 held.
     let weak = grasp.force_closure && grasp.quality < WEAK_QUALITY;
-    let warned = (scene.iter().flat_map(|s| &s.warnings)).any(|w| w.contains("is weak"));
+    let warned = grasp.warnings().iter().any(|w| w.contains("is weak"));
     assert_eq!(warned, weak, "{id}: a weak grasp warns, and only one");
     let diagonal = object["diagonal"].as_f64().unwrap();
     let mut true_contacts = Vec::new();

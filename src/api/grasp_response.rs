@@ -3,9 +3,8 @@
 use serde::Serialize;
 
 use super::Extras;
-use crate::grasp::Grasp;
 use crate::gripper::{MoveitGrasp, Solid, collision_solids, moveit_grasp};
-use crate::planner::{Case, ObjectReport, SceneReport, Timings, grasp_json};
+use crate::planner::{Case, ObjectReport, SceneReport, Timings, grasp_json, grasps_json};
 use crate::service::{GraspRequest, Planned};
 
 /// `GraspResponse` of `openapi.yaml`.
@@ -21,7 +20,7 @@ pub struct GraspResponse {
     /// `grasps[0]`; a scene's contacts each say whether they are `observed`.
     pub grasp: serde_json::Value,
     /// Up to `candidates` distinct grasps, `grasp` first.
-    pub grasps: Vec<Grasp>,
+    pub grasps: Vec<serde_json::Value>,
     /// How many candidates were asked for and found (fewer when the search had no more
     /// distinct force-closure grasps with a feasible hand).
     pub candidates: Candidates,
@@ -80,7 +79,7 @@ impl GraspResponse {
                 found: plan.grasp.grasps.len(),
             },
             grasp: grasp_json(&plan.grasp.grasp, observed.as_deref()),
-            grasps: plan.grasp.grasps,
+            grasps: grasps_json(&plan.grasp.grasps, observed.as_deref()),
             gripper: gripper.name.clone(),
             moveit,
             hand_solids,

@@ -8,7 +8,7 @@ use nalgebra::{Quaternion, UnitQuaternion};
 use super::contact::Contact;
 use super::eps_l1::Quality;
 use super::options::{GraspOptions, HandKind};
-use super::robustness::Robustness;
+use super::robustness::{Robustness, WEAK_QUALITY};
 use super::soft_contact::ContactModel;
 use crate::geometry::{Real, Vector};
 
@@ -81,6 +81,34 @@ pub struct Grasp {
 }
 
 impl Grasp {
+    /// What may make this grasp fail, for the answer's `grasp.warnings`: force closure lost
+    /// under the robustness perturbations ("may slip"), and a weak grasp (eps_L1 under
+    /// [`WEAK_QUALITY`], with the total finger force it needs in multiples of the object's
+    /// weight; docs/method.md, *Robustness*).
+    pub fn warnings(&self) -> Vec<String> {
+        let mut warnings = Vec::new();
+        if let Some(r) = self
+            .robustness
+            .filter(|r| r.trials > 0 && !r.force_closure_kept)
+        {
+            warnings.push(format!(
+                "the grasp loses force closure when a contact moves {:.0} mm or its normal \
+                 turns {:.0}°: it may slip",
+                1e3 * r.displacement,
+                r.normal_tilt.to_degrees()
+            ));
+        }
+        if self.force_closure && self.quality < WEAK_QUALITY {
+            warnings.push(format!(
+                "the grasp is weak (eps_L1 {:.3}): to hold the object against its weight in \
+                 every direction the fingers must press with {:.0} times that weight in all",
+                self.quality,
+                1.0 / self.quality
+            ));
+        }
+        warnings
+    }
+
     /// The answer for `contacts` scored `quality` with `hand` under `options`: the approach
     /// and standoff from the hand, the width of a pair, the contact model used.
     pub fn scored(

@@ -20,6 +20,6 @@ pub use plan::{Case, Plan, PlanOptions, Recalled, plan, search, search_in};
 pub use recall::{RecallOptions, SIMILARITY_THRESHOLD, experience_of, plan_with_experience};
 pub use scene::{
     ClusterReport, SceneAnalysis, ScenePlan, SceneReport, analyze_views, analyze_views_segmented,
-    grasp_json, plan_views, plan_views_with_experience,
+    grasp_json, grasps_json, plan_views, plan_views_with_experience,
 };
 pub use timings::Timings;

@@ -12,7 +12,7 @@ use crate::completion::{
 };
 use crate::experience::ExperienceIndex;
 use crate::geometry::{Point, PointCloud, Real, View};
-use crate::grasp::{Grasp, WEAK_QUALITY, Workspace, WorkspaceOptions};
+use crate::grasp::{Grasp, Workspace, WorkspaceOptions};
 use crate::scene::{Scene, SceneInput, SceneOptions, segment_scene};
 
 /// The `scene` of an answer.
@@ -236,25 +236,6 @@ fn scene_plan(plan: Plan, mut scene: Option<SceneReport>, workspace: &Workspace)
                 observed.len()
             ));
         }
-        if let Some(r) = grasp
-            .robustness
-            .filter(|r| r.trials > 0 && !r.force_closure_kept)
-        {
-            report.warnings.push(format!(
-                "the grasp loses force closure when a contact moves {:.0} mm or its normal \
-                 turns {:.0}°: it may slip",
-                1e3 * r.displacement,
-                r.normal_tilt.to_degrees()
-            ));
-        }
-        if grasp.force_closure && grasp.quality < WEAK_QUALITY {
-            report.warnings.push(format!(
-                "the grasp is weak (eps_L1 {:.3}): to hold the object against its weight in \
-                 every direction the fingers must press with {:.0} times that weight in all",
-                grasp.quality,
-                1.0 / grasp.quality
-            ));
-        }
     }
     ScenePlan {
         plan,
@@ -341,9 +322,18 @@ fn scene_report(scene: &Scene, views: &[View]) -> SceneReport {
     }
 }
 
-/// `grasp` as JSON, each contact with its `observed` flag when there is one.
+/// The answer's `grasps` as JSON ([`grasp_json`]), the first with the contacts' `observed`
+/// flags when there are some: `grasps[0]` equals `grasp`.
+pub fn grasps_json(grasps: &[Grasp], observed: Option<&[bool]>) -> Vec<serde_json::Value> {
+    (grasps.iter().enumerate())
+        .map(|(i, g)| grasp_json(g, observed.filter(|_| i == 0)))
+        .collect()
+}
+
+/// `grasp` as JSON with its `warnings`, each contact with its `observed` flag when there is one.
 pub fn grasp_json(grasp: &Grasp, observed: Option<&[bool]>) -> serde_json::Value {
     let mut value = serde_json::to_value(grasp).unwrap_or_default();
+    value["warnings"] = serde_json::json!(grasp.warnings());
     if let (Some(observed), Some(contacts)) = (
         observed,
         value.get_mut("contacts").and_then(|c| c.as_array_mut()),

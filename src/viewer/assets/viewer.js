@@ -217,6 +217,7 @@ function warningsOf(answer, object, grasp, threshold) {
   if (answer.scene && Array.isArray(answer.scene.warnings)) list.push(...answer.scene.warnings);
   if (Array.isArray(object.warnings)) list.push(...object.warnings);
   if (grasp) {
+    if (Array.isArray(grasp.warnings)) list.push(...grasp.warnings);
     if (grasp.force_closure === false) list.push('no force closure: the grasp does not resist every wrench');
     else if (typeof grasp.quality === 'number' && grasp.quality < threshold) list.push(`quality ${grasp.quality.toFixed(4)} is under the threshold ${threshold}`);
     if (grasp.hand && grasp.hand.collision_free === false) list.push('the hand collides with the object or its surroundings (drawn red)');
