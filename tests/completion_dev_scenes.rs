@@ -133,10 +133,9 @@ fn measured() -> (f64, f64, f64, f64) {
     (median_one, worst_one, median_two, worst_two)
 }
 
-/// A regression guard at the level measured (medians 21.3 % and 14.6 %; 20.8 % and 16.2 %
-/// before each view's points were smoothed, which trades a little of the one-view volume for
-/// a mesh on the true surface where the camera saw it): the bounds below are not met
-/// yet.
+/// A regression guard at the level measured (medians 21.3 % and 5.6 %; two views were at
+/// 14.6 % while their carved shadow volumes completed them): the bounds below are
+/// not met yet.
 #[test]
 fn dev_objects_are_completed_to_their_volume_as_well_as_measured() {
     let (median_one, _, median_two, _) = measured();
@@ -146,7 +145,7 @@ fn dev_objects_are_completed_to_their_volume_as_well_as_measured() {
         100.0 * median_one
     );
     assert!(
-        median_two <= 0.16,
+        median_two <= 0.07,
         "two views: median {:.1} %",
         100.0 * median_two
     );

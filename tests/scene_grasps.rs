@@ -69,7 +69,7 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
     let fragile = grasp.robustness.is_some_and(|r| !r.force_closure_kept);
     let warned = grasp.warnings().iter().any(|w| w.contains("may slip"));
     assert_eq!(warned, fragile, "{id}: a fragile grasp warns, and only one");
-    // A weak one says so too: on the dev scenes 2 of the 17 grasps under eps 0.05 held.
+    // A weak one says so too: on the dev scenes 1 of the 11 grasps under eps 0.05 held.
     let weak = grasp.force_closure && grasp.quality < WEAK_QUALITY;
     let warned = grasp.warnings().iter().any(|w| w.contains("is weak"));
     assert_eq!(warned, weak, "{id}: a weak grasp warns, and only one");
@@ -157,8 +157,8 @@ fn held(two_views: bool) -> (usize, usize, Vec<String>) {
 /// are contacts on completed surface that the completion got wrong, observed contacts at the
 /// object's edges, and grasps whose closure does not survive the true normals.
 const ONE_VIEW_FLOOR: usize = 16;
-/// ... and from both views (17 of 30 measured; the issue asks for 29 of 30).
-const TWO_VIEWS_FLOOR: usize = 15;
+/// ... and from both views (25 of 30 measured; the issue asks for 29 of 30).
+const TWO_VIEWS_FLOOR: usize = 23;
 
 #[test]
 fn grasps_planned_on_the_dev_scenes_hold_on_the_true_objects() {

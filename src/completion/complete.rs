@@ -21,8 +21,8 @@ use crate::geometry::{Plane, Point, PointCloud, Real, Vector, bounding_box, kd_t
 /// side"): consistent with the free space of every view with a viewpoint, and with enough
 /// mirrored points landing on observed ones to be evidence of a symmetry. Found, the mirror
 /// images of the observed points are added where no view saw free space and no observed point
-/// lies near; otherwise, with viewpoints, each view's shadow volume, carved by the others'
-/// free space; otherwise nothing. Last, the footprint the low points outline is filled on the
+/// lies near; otherwise, when one view alone has object points and a viewpoint, its shadow
+/// volume; otherwise nothing. Last, the footprint the low points outline is filled on the
 /// table.
 pub fn complete(
     views: &[ObservedView],
@@ -139,33 +139,27 @@ pub fn complete(
             .execute();
         nearest.distance > keep * keep
     };
+    let contributing = per_view.iter().filter(|o| !o.is_empty()).count();
     let (completed, kind): (Vec<Point>, CompletionKind) = if let Some(mirror) = &mirror {
         let mirrored = (observed.iter())
             .map(|p| mirror.plane.reflect(p))
             .filter(|q| !seen_free(q) && far_from_observed(q))
             .collect();
         (mirrored, CompletionKind::Symmetry)
-    } else if !images.is_empty() {
+    } else if let ([(k, image)], 1) = (images.as_slice(), contributing) {
+        // One view leaves the whole far side unseen, and its shadow volume bounds it.
+        // Several views leave gaps that the mesh closes better alone: their shadows, carved
+        // by each other, made up most of the cloud and swelled it (docs/method.md).
         let (lo, hi) = bounding_box(&observed);
         let max_length = 2.0 * (hi - lo).norm();
-        let mut shadows = Vec::new();
-        for (k, image) in &images {
-            let others: Vec<&RangeImage> = (images.iter())
-                .filter(|(j, _)| j != k)
-                .map(|(_, other)| other)
-                .collect();
-            shadows.extend(
-                shadow_volume(&per_view[*k], image, &frame, spacing, max_length)
-                    .into_iter()
-                    .filter(|q| !others.iter().any(|o| o.sees_through(q, free_margin)))
-                    .filter(|q| far_from_observed(q)),
-            );
-        }
+        let shadows = shadow_volume(&per_view[*k], image, &frame, spacing, max_length)
+            .into_iter()
+            .filter(|q| far_from_observed(q))
+            .collect();
         (shadows, CompletionKind::Extrusion)
     } else {
         (Vec::new(), CompletionKind::None)
     };
-    let contributing = per_view.iter().filter(|o| !o.is_empty()).count();
     let kind = if contributing > 1 {
         CompletionKind::Views
     } else {

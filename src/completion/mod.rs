@@ -46,9 +46,11 @@ pub enum CompletionKind {
     None,
     /// The observed points mirrored in a plane perpendicular to the table.
     Symmetry,
-    /// The shadow volume: the observed surface extruded along the view rays to the table.
+    /// The shadow volume of the one view: the observed surface extruded along the view rays
+    /// to the table.
     Extrusion,
-    /// Several views merged, each carving the others' completion.
+    /// Several views merged: mirrored in a plane their free space allows, else closed by the
+    /// mesh alone (with the footprint).
     Views,
 }
 
