@@ -408,23 +408,17 @@ pub fn plan_grasp_in(
                     .map_or(3, |c| workspace.unobserved(c.as_slice()))
             });
         }
+        // In a scene, also the best samples with one contact more on completed surface than
+        // the chosen one, in case no grasp at its count keeps its closure under the
+        // perturbations (outside a scene every count is 0, and there are none).
         let floor = workspace.unobserved(contacts.as_slice());
-        let mut wider: Vec<usize> = Vec::new();
-        if !workspace.is_free() {
-            // The best samples with one contact more on completed surface, in case no grasp
-            // at the floor keeps its closure under the perturbations.
-            wider = others
-                .iter()
-                .copied()
-                .filter(|&i| {
-                    samples[i]
-                        .contacts
-                        .is_some_and(|c| workspace.unobserved(c.as_slice()) == floor + 1)
-                })
-                .collect();
-            sort_best_first(&mut wider, &samples);
-            wider.truncate(options.polish);
-        }
+        let ceiling = floor + 1;
+        let mut wider: Vec<usize> = (others.iter().copied())
+            .filter(|&i| {
+                (samples[i].contacts).is_some_and(|c| workspace.unobserved(c.as_slice()) == ceiling)
+            })
+            .collect();
+        wider.truncate(options.polish);
         others.truncate(options.polish - 1);
         others.retain(|i| !wider.contains(i));
         let candidates: Vec<Candidate> = std::iter::once(index)
@@ -440,11 +434,6 @@ pub fn plan_grasp_in(
             })
             .collect();
         let mut polished = polish(&candidates, &part_rays, &surfaces, &quality_of, options);
-        let ceiling = if workspace.is_free() {
-            floor
-        } else {
-            floor + 1
-        };
         if !workspace.is_free() {
             // In a scene, grasps whose closure survives the perturbations first, then those
             // that are not weak, then those on observed surface (a stable sort keeps the
