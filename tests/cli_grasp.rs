@@ -17,10 +17,21 @@ fn data(relative: &str) -> String {
     format!("{}/tests/data/{relative}", env!("CARGO_MANIFEST_DIR"))
 }
 
+/// `graspd args`, which must succeed, and the JSON it prints.
+fn answered(args: &[&str]) -> Value {
+    let output = graspd(args);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).expect("JSON on stdout")
+}
+
 #[test]
 fn grasp_includes_each_candidates_moveit_shape_and_hand_solids() {
     let cloud = data("objects/domino/full.ply");
-    let output = graspd(&[
+    let answer = answered(&[
         "grasp",
         &cloud,
         "--hand",
@@ -30,12 +41,6 @@ fn grasp_includes_each_candidates_moveit_shape_and_hand_solids() {
         "--include",
         "moveit,hand_solids",
     ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let answer: Value = serde_json::from_slice(&output.stdout).expect("JSON on stdout");
     let grasps = answer["grasps"].as_array().unwrap();
     let solids = answer["hand_solids"].as_array().unwrap();
     assert_eq!(solids.len(), grasps.len());
@@ -65,7 +70,7 @@ fn analyze_refuses_what_only_a_grasp_has() {
 /// The answer's contacts and quality for `stop` and `threshold` on the box's full cloud.
 fn answer_with(stop: &str, threshold: &str) -> Value {
     let cloud = data("objects/prim_box/full.ply");
-    let output = graspd(&[
+    let answer = answered(&[
         "grasp",
         &cloud,
         "--hand",
@@ -77,12 +82,6 @@ fn answer_with(stop: &str, threshold: &str) -> Value {
         "--threshold",
         threshold,
     ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let answer: Value = serde_json::from_slice(&output.stdout).expect("JSON on stdout");
     answer["grasp"].clone()
 }
 
@@ -107,9 +106,7 @@ fn the_threshold_rule_stops_early_and_never_with_an_unreachable_threshold() {
 fn a_weak_or_slipping_grasp_says_so_and_a_sound_one_does_not() {
     let cloud = data("objects/prim_sphere/full.ply");
     for (mu, weak) in [("0.1", true), ("1", false)] {
-        let output = graspd(&["grasp", &cloud, "--hand", "none", "--mu", mu]);
-        assert!(output.status.success());
-        let answer: Value = serde_json::from_slice(&output.stdout).expect("JSON on stdout");
+        let answer = answered(&["grasp", &cloud, "--hand", "none", "--mu", mu]);
         let grasp = &answer["grasp"];
         let said = |what: &str| {
             (grasp["warnings"].as_array().unwrap().iter())

@@ -81,6 +81,26 @@ impl Params {
         }
     }
 
+    /// One of the `named` values, by its name; `default` when not given.
+    fn choice<T: Copy>(&self, name: &str, default: T, named: &[(&str, T)]) -> Result<T, ApiError> {
+        let Some(given) = self.0.get(name) else {
+            return Ok(default);
+        };
+        if let Some(&(_, value)) = named.iter().find(|(n, _)| n == given) {
+            return Ok(value);
+        }
+        let names: Vec<&str> = named.iter().map(|(n, _)| *n).collect();
+        let expected = match names.split_last() {
+            Some((last, [])) => last.to_string(),
+            Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+            None => String::new(),
+        };
+        Err(ApiError::parameter(
+            name,
+            format!("expected {expected}, got '{given}'"),
+        ))
+    }
+
     fn boolean(&self, name: &str, default: bool) -> Result<bool, ApiError> {
         match self.0.get(name).map(|v| v.trim().to_ascii_lowercase()) {
             None => Ok(default),
@@ -218,40 +238,28 @@ impl PlanningQuery for GraspQuery {
             ],
         )?;
         let defaults = GraspRequest::default();
-        let hand = match params.0.get("hand").map(String::as_str) {
-            None => defaults.hand,
-            Some("barrett") => Some(HandKind::Barrett),
-            Some("parallel") => Some(HandKind::Parallel),
-            Some("none") => Some(HandKind::None),
-            Some(other) => {
-                return Err(ApiError::parameter(
-                    "hand",
-                    format!("expected barrett, parallel or none, got '{other}'"),
-                ));
-            }
-        };
-        let contact = match params.0.get("contact").map(String::as_str) {
-            None => defaults.contact,
-            Some("point") => ContactModel::Point,
-            Some("soft") => ContactModel::Soft,
-            Some(other) => {
-                return Err(ApiError::parameter(
-                    "contact",
-                    format!("expected point or soft, got '{other}'"),
-                ));
-            }
-        };
-        let stop = match params.0.get("stop").map(String::as_str) {
-            None => defaults.stop,
-            Some("samples") => StopRule::Samples,
-            Some("threshold") => StopRule::Threshold,
-            Some(other) => {
-                return Err(ApiError::parameter(
-                    "stop",
-                    format!("expected samples or threshold, got '{other}'"),
-                ));
-            }
-        };
+        let hand = params.choice(
+            "hand",
+            defaults.hand,
+            &[
+                ("barrett", Some(HandKind::Barrett)),
+                ("parallel", Some(HandKind::Parallel)),
+                ("none", Some(HandKind::None)),
+            ],
+        )?;
+        let contact = params.choice(
+            "contact",
+            defaults.contact,
+            &[("point", ContactModel::Point), ("soft", ContactModel::Soft)],
+        )?;
+        let stop = params.choice(
+            "stop",
+            defaults.stop,
+            &[
+                ("samples", StopRule::Samples),
+                ("threshold", StopRule::Threshold),
+            ],
+        )?;
         let gripper = match params.0.get("gripper") {
             Some(name) if name.trim().is_empty() => {
                 return Err(ApiError::parameter("gripper", "expected a gripper name"));
