@@ -133,14 +133,14 @@ fn measured() -> (f64, f64, f64, f64) {
     (median_one, worst_one, median_two, worst_two)
 }
 
-/// A regression guard at the level measured (medians 21.3 % and 5.6 %; two views were at
-/// 14.6 % while their carved shadow volumes completed them): the bounds below are
-/// not met yet.
+/// A regression guard at the level measured (medians 19.0 % and 5.6 %; one view was at
+/// 21.3 % while its shadow volume reached down to the table, and two views at 14.6 % while
+/// their carved shadow volumes completed them): the bounds below are not met yet.
 #[test]
 fn dev_objects_are_completed_to_their_volume_as_well_as_measured() {
     let (median_one, _, median_two, _) = measured();
     assert!(
-        median_one <= 0.25,
+        median_one <= 0.22,
         "one view: median {:.1} %",
         100.0 * median_one
     );

@@ -69,7 +69,7 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
     let fragile = grasp.robustness.is_some_and(|r| !r.force_closure_kept);
     let warned = grasp.warnings().iter().any(|w| w.contains("may slip"));
     assert_eq!(warned, fragile, "{id}: a fragile grasp warns, and only one");
-    // A weak one says so too: on the dev scenes 1 of the 11 grasps under eps 0.05 held.
+    // A weak one says so too: on the dev scenes 1 of the 12 grasps under eps 0.05 held.
     let weak = grasp.force_closure && grasp.quality < WEAK_QUALITY;
     let warned = grasp.warnings().iter().any(|w| w.contains("is weak"));
     assert_eq!(warned, weak, "{id}: a weak grasp warns, and only one");
@@ -153,10 +153,10 @@ fn held(two_views: bool) -> (usize, usize, Vec<String>) {
 }
 
 /// Grasps that hold, at least, from view a alone: a floor under what the pipeline reaches
-/// (18 of 30 measured), far under what issue 25 asks for (27 of 30). The misses
+/// (20 of 30 measured), far under what issue 25 asks for (27 of 30). The misses
 /// are contacts on completed surface that the completion got wrong, observed contacts at the
 /// object's edges, and grasps whose closure does not survive the true normals.
-const ONE_VIEW_FLOOR: usize = 16;
+const ONE_VIEW_FLOOR: usize = 18;
 /// ... and from both views (25 of 30 measured; the issue asks for 29 of 30).
 const TWO_VIEWS_FLOOR: usize = 23;
 
@@ -238,4 +238,29 @@ fn parallel_jaw_candidates_in_a_scene_keep_the_hand_and_its_approach_above_the_t
         checked > 0 && warned.len() <= 3,
         "no grasp clear of the table on {warned:?}"
     );
+}
+
+/// One view of the finger base: its shadow volume cut at the back plane meshes below the
+/// least confidence (0.88 of 0.90), so the object is completed again with the whole shadow,
+/// down to the table, and answered (docs/method.md, "Shadow volume"). Without that second
+/// completion the view gets no plan.
+#[test]
+fn a_cut_shadow_that_does_not_mesh_is_completed_again_whole() {
+    let views = [view("finger_base", "a")];
+    let input = SceneInput {
+        views: &views,
+        plane: None,
+        target: None,
+    };
+    let ScenePlan { plan, .. } = plan_views(
+        &input,
+        &PlanOptions::default(),
+        &SceneOptions::default(),
+        &Cancel::new(),
+    )
+    .unwrap_or_else(|e| panic!("finger_base: {e}"));
+    let object = &plan.analysis.object;
+    assert_eq!(object.completion, Some("extrusion"));
+    assert!(object.mesh_confidence >= 0.9);
+    assert!(plan.grasp.grasp.force_closure);
 }

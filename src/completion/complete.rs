@@ -7,7 +7,7 @@ use super::mirror_plane::{MirrorSearch, mirror_plane};
 use super::point_noise::point_noise;
 use super::range_image::RangeImage;
 use super::round_sections::round_section_offset;
-use super::shadow_volume::shadow_volume;
+use super::shadow_volume::{BackPlane, shadow_volume};
 use super::surface_smoothing::smooth_surface;
 use super::table_footprint::table_footprint;
 use super::table_frame::TableFrame;
@@ -152,10 +152,20 @@ pub fn complete(
         // by each other, made up most of the cloud and swelled it (docs/method.md).
         let (lo, hi) = bounding_box(&observed);
         let max_length = 2.0 * (hi - lo).norm();
-        let shadows = shadow_volume(&per_view[*k], image, &frame, spacing, max_length)
-            .into_iter()
-            .filter(|q| far_from_observed(q))
-            .collect();
+        let back = options
+            .shadow_back_plane
+            .then(|| back_plane(&observed, &frame, &centroid, &image.origin, spacing));
+        let shadows = shadow_volume(
+            &per_view[*k],
+            image,
+            &frame,
+            spacing,
+            max_length,
+            back.as_ref(),
+        )
+        .into_iter()
+        .filter(|q| far_from_observed(q))
+        .collect();
         (shadows, CompletionKind::Extrusion)
     } else {
         (Vec::new(), CompletionKind::None)
@@ -195,4 +205,23 @@ fn extent_along(points: &[Point], direction: &Vector) -> Real {
             (lo.min(t), hi.max(t))
         });
     (hi - lo).max(0.0)
+}
+
+/// The plane perpendicular to the table whose normal points from `viewpoint` to `centroid`
+/// in the table, one `spacing` behind the observed point farthest along that normal.
+fn back_plane(
+    observed: &[Point],
+    frame: &TableFrame,
+    centroid: &Point,
+    viewpoint: &Point,
+    spacing: Real,
+) -> BackPlane {
+    let away = centroid - viewpoint;
+    let away = away - frame.normal * away.dot(&frame.normal);
+    let direction = away.try_normalize(1e-9).unwrap_or(frame.u);
+    let offset = (observed.iter())
+        .map(|p| (p - frame.origin).dot(&direction))
+        .fold(Real::NEG_INFINITY, Real::max)
+        + spacing;
+    BackPlane { direction, offset }
 }

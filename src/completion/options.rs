@@ -55,6 +55,10 @@ pub struct CompletionOptions {
     /// … and the mirror plane moves to the round sections' centres by at most this fraction of
     /// the points' depth along its normal (default 0.15).
     pub max_round_shift: Real,
+    /// One view's shadow volume ends at the plane perpendicular to the table one spacing
+    /// behind the observed point farthest from the viewer (default true); without it, at the
+    /// table.
+    pub shadow_back_plane: bool,
 }
 
 impl Default for CompletionOptions {
@@ -79,6 +83,7 @@ impl Default for CompletionOptions {
             min_points: 20,
             round_noise: 1.75,
             max_round_shift: 0.15,
+            shadow_back_plane: true,
         }
     }
 }

@@ -157,6 +157,15 @@ impl RangeImage {
         nearest
     }
 
+    /// Whether `p` lies behind the target object in this view: its bin's nearest return is
+    /// the object's and nearer the sensor than `p`.
+    pub fn hidden_by_object(&self, p: &Point) -> bool {
+        let Some((bin, range)) = self.bin(p) else {
+            return false;
+        };
+        self.labels[bin] == BinLabel::Object && self.ranges[bin] < range
+    }
+
     /// Whether the bin of `p` is the object's and one of its eight neighbours is not: `p`
     /// lies on the object's silhouette in this view.
     pub fn on_silhouette(&self, p: &Point) -> bool {

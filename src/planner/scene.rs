@@ -13,6 +13,7 @@ use crate::completion::{
 use crate::experience::ExperienceIndex;
 use crate::geometry::{Point, PointCloud, Real, View};
 use crate::grasp::{Grasp, Workspace, WorkspaceOptions};
+use crate::reconstruct::ReconstructError;
 use crate::scene::{Scene, SceneInput, SceneOptions, segment_scene};
 
 /// The `scene` of an answer.
@@ -98,13 +99,31 @@ fn analyze_scene(
 ) -> Result<SceneAnalysis, PlanError> {
     cancel.check()?;
     let measured = scene.object_points();
-    let completed = timings.time("complete", || complete(scene, views));
-    let completed = completed.map_err(|_| PlanError::TooFewPoints {
+    let too_few = |_| PlanError::TooFewPoints {
         found: measured.len(),
         needed: options.min_points,
-    })?;
+    };
+    let defaults = CompletionOptions::default();
+    let completed = timings.time("complete", || complete(scene, views, &defaults));
+    let mut completed = completed.map_err(too_few)?;
+    let mut analysis = match analyze_shape(&completed.cloud, &options.for_completion(), cancel) {
+        // A shadow volume cut at its back plane can leave walls the mesh does not close
+        // (docs/method.md, "Shadow volume"): then the whole shadow, down to the table.
+        Err(PlanError::Mesh(ReconstructError::LowConfidence { .. }))
+            if completed.kind == CompletionKind::Extrusion && defaults.shadow_back_plane =>
+        {
+            let whole = CompletionOptions {
+                shadow_back_plane: false,
+                ..defaults.clone()
+            };
+            completed = timings
+                .time("complete", || complete(scene, views, &whole))
+                .map_err(too_few)?;
+            analyze_shape(&completed.cloud, &options.for_completion(), cancel)?
+        }
+        analysed => analysed?,
+    };
     let completion = completion_name(completed.kind);
-    let mut analysis = analyze_shape(&completed.cloud, &options.for_completion(), cancel)?;
     timings.extend(&analysis.timings);
     let tolerance = completed.spacing + 2.0 * completed.noise;
     let observed_fraction = timings.time("measure", || {
@@ -262,7 +281,11 @@ fn merged(views: &[View]) -> PointCloud {
 }
 
 /// The target's cloud completed on its unseen side: each view's returns are its free space.
-fn complete(scene: &Scene, views: &[View]) -> Result<Completion, CompletionError> {
+fn complete(
+    scene: &Scene,
+    views: &[View],
+    options: &CompletionOptions,
+) -> Result<Completion, CompletionError> {
     let returns: Vec<Vec<Point>> = (0..views.len()).map(|v| scene.returns_of_view(v)).collect();
     let objects: Vec<Vec<Point>> = (0..views.len())
         .map(|v| scene.object_points_of_view(v))
@@ -274,11 +297,7 @@ fn complete(scene: &Scene, views: &[View]) -> Result<Completion, CompletionError
             object: &objects[v],
         })
         .collect();
-    completion::complete(
-        &observed,
-        &scene.support.plane,
-        &CompletionOptions::default(),
-    )
+    completion::complete(&observed, &scene.support.plane, options)
 }
 
 /// The name of a completion in the answer.
