@@ -107,8 +107,9 @@ fn analyze_scene(
     let completed = timings.time("complete", || complete(scene, views, &defaults));
     let mut completed = completed.map_err(too_few)?;
     let mut analysis = match analyze_shape(&completed.cloud, &options.for_completion(), cancel) {
-        // A shadow volume cut at its back plane can leave walls the mesh does not close
-        // (docs/method.md, "Shadow volume"): then the whole shadow, down to the table.
+        // The mesh of a shadow volume cut at its back plane can leave out too many of its
+        // completed points (docs/method.md, "Shadow volume"): then the whole shadow, down
+        // to the table.
         Err(PlanError::Mesh(ReconstructError::LowConfidence { .. }))
             if completed.kind == CompletionKind::Extrusion && defaults.shadow_back_plane =>
         {
