@@ -9,7 +9,7 @@ mod common;
 use graspd::geometry::{Point, Real, SurfaceRays, Vector, View};
 use graspd::grasp::{Contact, WEAK_QUALITY, Wrench, push_primitive_wrenches};
 use graspd::io::{read_mesh_file, read_views_file};
-use graspd::planner::{Cancel, PlanOptions, ScenePlan, plan_views};
+use graspd::planner::{Cancel, PlanOptions, ScenePlan, WHOLE_SHADOW_WARNING, plan_views};
 use graspd::scene::{SceneInput, SceneOptions};
 use qhull_enhanced::Qh;
 use rayon::prelude::*;
@@ -252,13 +252,19 @@ fn a_cut_shadow_that_does_not_mesh_is_completed_again_whole() {
         plane: None,
         target: None,
     };
-    let ScenePlan { plan, .. } = plan_views(
+    let ScenePlan { plan, scene, .. } = plan_views(
         &input,
         &PlanOptions::default(),
         &SceneOptions::default(),
         &Cancel::new(),
     )
     .unwrap_or_else(|e| panic!("finger_base: {e}"));
+    // The whole shadow swells the mesh, and the answer says so.
+    let warnings = scene.map(|s| s.warnings).unwrap_or_default();
+    assert!(
+        warnings.iter().any(|w| w == WHOLE_SHADOW_WARNING),
+        "{warnings:?}"
+    );
     let object = &plan.analysis.object;
     assert_eq!(object.completion, Some("extrusion"));
     assert!(object.mesh_confidence >= 0.9);

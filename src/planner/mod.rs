@@ -19,7 +19,7 @@ pub use error::PlanError;
 pub use plan::{Case, Plan, PlanOptions, Recalled, plan, search, search_in};
 pub use recall::{RecallOptions, SIMILARITY_THRESHOLD, experience_of, plan_with_experience};
 pub use scene::{
-    ClusterReport, SceneAnalysis, ScenePlan, SceneReport, analyze_views, analyze_views_segmented,
-    grasp_json, grasps_json, plan_views, plan_views_with_experience,
+    ClusterReport, SceneAnalysis, ScenePlan, SceneReport, WHOLE_SHADOW_WARNING, analyze_views,
+    analyze_views_segmented, grasp_json, grasps_json, plan_views, plan_views_with_experience,
 };
 pub use timings::Timings;

@@ -106,6 +106,7 @@ fn analyze_scene(
     let defaults = CompletionOptions::default();
     let completed = timings.time("complete", || complete(scene, views, &defaults));
     let mut completed = completed.map_err(too_few)?;
+    let mut whole_shadow = false;
     let mut analysis = match analyze_shape(&completed.cloud, &options.for_completion(), cancel) {
         // The mesh of a shadow volume cut at its back plane can leave out too many of its
         // completed points (docs/method.md, "Shadow volume"): then the whole shadow, down
@@ -120,6 +121,7 @@ fn analyze_scene(
             completed = timings
                 .time("complete", || complete(scene, views, &whole))
                 .map_err(too_few)?;
+            whole_shadow = true;
             analyze_shape(&completed.cloud, &options.for_completion(), cancel)?
         }
         analysed => analysed?,
@@ -140,6 +142,9 @@ fn analyze_scene(
             100.0 * (1.0 - observed_fraction),
             completion
         ));
+    }
+    if whole_shadow {
+        report.warnings.push(WHOLE_SHADOW_WARNING.to_string());
     }
     let smoothed: Vec<Point> = (completed.cloud.points().iter().zip(&completed.observed))
         .filter(|(_, seen)| **seen)
@@ -280,6 +285,12 @@ fn merged(views: &[View]) -> PointCloud {
         .map(|n| n.concat());
     PointCloud::new(points, normals).unwrap_or_else(|_| views[0].cloud.clone())
 }
+
+/// Said when the shadow volume cut at its back plane did not mesh and the whole shadow
+/// completed the object instead.
+pub const WHOLE_SHADOW_WARNING: &str = "the unseen side was completed with the whole shadow \
+    volume, down to the table behind the object: the mesh, its volume and its centre of mass \
+    may reach well beyond the object";
 
 /// The target's cloud completed on its unseen side: each view's returns are its free space.
 fn complete(
