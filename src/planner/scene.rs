@@ -106,25 +106,25 @@ fn analyze_scene(
     let defaults = CompletionOptions::default();
     let completed = timings.time("complete", || complete(scene, views, &defaults));
     let mut completed = completed.map_err(too_few)?;
-    let mut whole_shadow = false;
-    let mut analysis = match analyze_shape(&completed.cloud, &options.for_completion(), cancel) {
+    let analysed = analyze_shape(&completed.cloud, &options.for_completion(), cancel);
+    let (mut analysis, whole_shadow) = match analysed {
         // The mesh of a shadow volume cut at its back plane can leave out too many of its
         // completed points (docs/method.md, "Shadow volume"): then the whole shadow, down
         // to the table.
         Err(PlanError::Mesh(ReconstructError::LowConfidence { .. }))
-            if completed.kind == CompletionKind::Extrusion && defaults.shadow_back_plane =>
+            if completed.kind == CompletionKind::Extrusion =>
         {
             let whole = CompletionOptions {
                 shadow_back_plane: false,
-                ..defaults.clone()
+                ..defaults
             };
             completed = timings
                 .time("complete", || complete(scene, views, &whole))
                 .map_err(too_few)?;
-            whole_shadow = true;
-            analyze_shape(&completed.cloud, &options.for_completion(), cancel)?
+            let analysis = analyze_shape(&completed.cloud, &options.for_completion(), cancel)?;
+            (analysis, true)
         }
-        analysed => analysed?,
+        analysed => (analysed?, false),
     };
     let completion = completion_name(completed.kind);
     timings.extend(&analysis.timings);
