@@ -206,3 +206,21 @@ fn a_thin_walled_volume_far_off_is_never_answered_without_a_warning() {
     let misses = confident_misses();
     assert!(misses.is_empty(), "{misses:#?}");
 }
+
+/// The clean full clouds' 2 mm walls, meshed as thin solids (inflated, then moved back onto
+/// their points), are within 10 % of their volumes; the u-channel was +13.8 % before. The
+/// tray, whose inner corners its mesh still cuts off (+26 %), is warned of.
+#[test]
+fn clean_two_millimetre_walls_are_meshed_as_thin_solids_within_ten_percent() {
+    for (family, mesh) in families(0.002) {
+        let truth = MassProperties::of(&mesh).unwrap().volume;
+        let cloud = full_cloud(&mesh, 2_000, 1);
+        let answer = analyze_shape(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
+        let error = answer.object.volume / truth - 1.0;
+        eprintln!("{family}: {:+.1} %", 100.0 * error);
+        match family {
+            "tray" => assert!(!answer.object.warnings.is_empty(), "tray unwarned"),
+            _ => assert!(error.abs() <= 0.10, "{family}: {:+.1} %", 100.0 * error),
+        }
+    }
+}

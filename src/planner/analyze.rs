@@ -12,7 +12,7 @@ use crate::cloud::{
 };
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
-    MassProperties, NormalHullOptions, PointCloud, Real, TriMesh, Vector, convex_hull,
+    MassProperties, NormalHullOptions, Point, PointCloud, Real, TriMesh, Vector, convex_hull,
     convex_hull_with_sources, normal_hull, point_spacing,
 };
 use crate::reconstruct::{
@@ -67,10 +67,11 @@ impl Default for AnalyzeOptions {
 impl AnalyzeOptions {
     /// These options for a scene's completed cloud: its mesh spans what no camera saw, and
     /// the scene's observed fraction says how much, so its unsupported faces are reported,
-    /// not refused.
+    /// not refused; its normals are no measure of thin walls.
     pub fn for_completion(&self) -> Self {
         let mut options = self.clone();
         options.reconstruct.max_unsupported_area = 1.0;
+        options.reconstruct.thin_solids = false;
         options
     }
 }
@@ -552,15 +553,12 @@ fn guided_mesh(
     options: &ReconstructOptions,
     timings: &mut Timings,
 ) -> Result<Guided, PlanError> {
-    let tetrahedra = timings.time("mesh", || Tetrahedralization::new(cloud.points(), options))?;
     if let Some(normals) = cloud.normals() {
-        let mesh = timings.time("mesh", || tetrahedra.surface(Some(normals), options))?;
-        return Ok(Guided {
-            mesh,
-            guide: Some(normals.to_vec()),
-            tetrahedra,
+        return timings.time("mesh", || {
+            guided_by_normals(cloud.points(), normals, options)
         });
     }
+    let tetrahedra = timings.time("mesh", || Tetrahedralization::new(cloud.points(), options))?;
     let first_options = ReconstructOptions {
         min_confidence: 0.0,
         ..options.clone()
@@ -599,6 +597,55 @@ fn guided_mesh(
     Ok(Guided {
         mesh,
         guide: Some(normals),
+        tetrahedra,
+    })
+}
+
+/// The mesh of `points` guided by their outward `normals`. When enough of them lie on walls
+/// thinner than the thin-wall reach ([`THIN_WALL_WARNING`]) and the options ask for thin
+/// solids ([`ReconstructOptions::thin_solids`]), they are meshed a second time
+/// inflated by half the reach, as thin solids ([`Tetrahedralization::inflated`]), and the mesh
+/// that encloses less volume is kept: both pass through the points, and where a wall is too
+/// thin for the labelling, its mesh bridges the space beside the wall. Inflated, a concave
+/// corner's faces reach farther across it: kept always, the 800-point servo horn swelled by
+/// 11.5 % instead of 9.1 %.
+fn guided_by_normals(
+    points: &[Point],
+    normals: &[Vector],
+    options: &ReconstructOptions,
+) -> Result<Guided, PlanError> {
+    let meshed = |tetrahedra: Result<Tetrahedralization, ReconstructError>| {
+        let tetrahedra = tetrahedra?;
+        let mesh = tetrahedra.surface(Some(normals), options)?;
+        let volume = MassProperties::of(&mesh.mesh).map_or(Real::INFINITY, |m| m.volume);
+        Ok::<_, ReconstructError>((volume, mesh, tetrahedra))
+    };
+    // The thin-wall reach, where thin solids are asked for and the walls are thin.
+    let thin_reach = (options.thin_solids)
+        .then(|| THIN_WALL_REACH * point_spacing(points))
+        .filter(|&reach| {
+            thin_wall_fraction(points, normals, reach, THIN_WALL_QUERIES) >= THIN_WALL_WARNING
+        });
+    let (plain, solid) = rayon::join(
+        || meshed(Tetrahedralization::new(points, options)),
+        || {
+            thin_reach.map(|reach| {
+                let offset = reach / 2.0;
+                meshed(Tetrahedralization::inflated(
+                    points, normals, offset, options,
+                ))
+            })
+        },
+    );
+    let (_, mesh, tetrahedra) = match (plain, solid) {
+        (Ok(plain), Some(Ok(solid))) if solid.0 < plain.0 => solid,
+        (Ok(plain), _) => plain,
+        (Err(_), Some(Ok(solid))) => solid,
+        (Err(e), _) => return Err(e.into()),
+    };
+    Ok(Guided {
+        mesh,
+        guide: Some(normals.to_vec()),
         tetrahedra,
     })
 }
