@@ -67,11 +67,12 @@ impl Default for AnalyzeOptions {
 impl AnalyzeOptions {
     /// These options for a scene's completed cloud: its mesh spans what no camera saw, and
     /// the scene's observed fraction says how much, so its unsupported faces are reported,
-    /// not refused; its normals are no measure of thin walls.
+    /// not refused; its normals are no measure of thin walls or creases.
     pub fn for_completion(&self) -> Self {
         let mut options = self.clone();
         options.reconstruct.max_unsupported_area = 1.0;
         options.reconstruct.thin_solids = false;
+        options.reconstruct.creases = false;
         options
     }
 }
@@ -360,8 +361,11 @@ fn build_mesh(
     let (samples, measured, densely) = if sparse {
         // Paper II-B2: mesh the sparse cloud, subdivide its triangles, then decimate.
         let measured = smoothed(clean, timings);
+        // The rough mesh is interpolated along its vertices' normals, which a crease's
+        // vertices lack: with its creases put back, the sparse random_946 swelled by 11.5 %.
         let rough_options = ReconstructOptions {
             min_confidence: 0.0,
+            creases: false,
             ..mesh_options.clone()
         };
         let faces = faces(&measured, noisy);
@@ -615,7 +619,10 @@ fn guided_by_normals(
     options: &ReconstructOptions,
 ) -> Result<Guided, PlanError> {
     let meshed = |tetrahedra: Result<Tetrahedralization, ReconstructError>| {
-        let tetrahedra = tetrahedra?;
+        let tetrahedra = match options.creases {
+            true => tetrahedra?.with_creases(normals),
+            false => tetrahedra?,
+        };
         let mesh = tetrahedra.surface(Some(normals), options)?;
         let volume = MassProperties::of(&mesh.mesh).map_or(Real::INFINITY, |m| m.volume);
         Ok::<_, ReconstructError>((volume, mesh, tetrahedra))

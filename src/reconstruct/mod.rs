@@ -18,11 +18,14 @@
 //!    bounds the confidence from the other side.
 //!
 //! Walls thinner than the sampling are meshed inflated and then moved back onto their points
-//! ([`Tetrahedralization::inflated`], `thin_solid.rs`).
+//! ([`Tetrahedralization::inflated`], `thin_solid.rs`); the sharp edges of a cloud with
+//! measured normals are put back where the faces between its samples cut them off
+//! ([`Tetrahedralization::with_creases`], `creases.rs`).
 
 mod boundary;
 mod circumspheres;
 mod confidence;
+mod creases;
 mod labelling;
 mod manifold;
 mod poles;
@@ -69,6 +72,12 @@ pub struct ReconstructOptions {
     /// cameras saw, and with thin solids the two-view completions' median volume error went
     /// from 5.6 % to 10.0 %.
     pub thin_solids: bool,
+    /// Whether the meshes of a cloud with measured normals get back the sharp edges that
+    /// the faces between its samples cut off ([`Tetrahedralization::with_creases`]; default
+    /// true). A scene's completion sets false, for the same reason as above (with creases,
+    /// its two-view median went from 5.6 % to 7.7 %), and so does a sparse cloud's rough
+    /// mesh, which is interpolated along normals that a crease's vertices do not have.
+    pub creases: bool,
 }
 
 /// [`ReconstructOptions::guide_weight`] for the normals of a noisy cloud, whose tetrahedra
@@ -87,6 +96,7 @@ impl Default for ReconstructOptions {
             guide_weight: 100.0,
             max_unsupported_area: 0.15,
             thin_solids: true,
+            creases: true,
         }
     }
 }
@@ -149,6 +159,9 @@ pub struct Tetrahedralization {
     n_samples: usize,
     /// Where the samples were measured, when they were tetrahedralized inflated.
     measured: Option<Vec<Point>>,
+    /// The samples' measured outward normals, when they have them: their meshes get their
+    /// creases back (`creases.rs`).
+    normals: Option<Vec<Vector>>,
     delaunay_ms: f64,
 }
 
@@ -159,7 +172,17 @@ impl Tetrahedralization {
         let mut points = samples.to_vec();
         points.extend_from_slice(&shield);
         let delaunay = tetrahedralized(&points, samples.len())?;
-        Ok(Self::of(delaunay, samples.len(), None, started))
+        Ok(Self::of(delaunay, samples.len(), started))
+    }
+
+    /// This tetrahedralization, its samples given their measured outward `normals`: its
+    /// meshes get back the sharp edges that the faces between the samples cut off
+    /// (`creases.rs`).
+    pub fn with_creases(self, normals: &[Vector]) -> Self {
+        Self {
+            normals: Some(normals.to_vec()),
+            ..self
+        }
     }
 
     /// The tetrahedralization of the samples each moved `offset` metres along its outward
@@ -172,7 +195,8 @@ impl Tetrahedralization {
         offset: f64,
         options: &ReconstructOptions,
     ) -> Result<Self, ReconstructError> {
-        let mut tetrahedra = Self::new(&thin_solid::inflated(samples, normals, offset), options)?;
+        let inflated = thin_solid::inflated(samples, normals, offset);
+        let mut tetrahedra = Self::new(&inflated, options)?;
         tetrahedra.measured = Some(samples.to_vec());
         Ok(tetrahedra)
     }
@@ -203,22 +227,15 @@ impl Tetrahedralization {
                 tetrahedralized(&kept, n_samples)?
             }
         };
-        let measured = (self.measured.as_ref()).map(|points| {
-            (points.iter().enumerate())
-                .filter(|&(i, _)| !is_removed[i])
-                .map(|(_, p)| *p)
-                .collect()
-        });
-        Ok(Self::of(delaunay, n_samples, measured, started))
+        Ok(Self {
+            measured: (self.measured.as_deref()).map(|all| kept(all, &is_removed)),
+            normals: (self.normals.as_deref()).map(|all| kept(all, &is_removed)),
+            ..Self::of(delaunay, n_samples, started)
+        })
     }
 
     /// The balls and poles of `delaunay`, whose first `n_samples` points are the samples.
-    fn of(
-        delaunay: Delaunay3,
-        n_samples: usize,
-        measured: Option<Vec<Point>>,
-        started: Instant,
-    ) -> Self {
+    fn of(delaunay: Delaunay3, n_samples: usize, started: Instant) -> Self {
         let spheres = circumspheres::circumspheres(&delaunay);
         let poles = poles::poles(&delaunay, &spheres, n_samples);
         Self {
@@ -226,7 +243,8 @@ impl Tetrahedralization {
             spheres,
             poles,
             n_samples,
-            measured,
+            measured: None,
+            normals: None,
             delaunay_ms: started.elapsed().as_secs_f64() * 1e3,
         }
     }
@@ -262,6 +280,9 @@ impl Tetrahedralization {
             }
             None => &delaunay.points[..n_samples],
         };
+        if let Some(normals) = &self.normals {
+            creases::put_back(&mut mesh, &mut vertex_source, normals);
+        }
         let confidence = confidence(&mesh, &vertex_source, samples, options.confidence_tolerance);
         let labelling_ms = started.elapsed().as_secs_f64() * 1e3;
         if confidence < options.min_confidence {
@@ -278,6 +299,14 @@ impl Tetrahedralization {
             labelling_ms,
         })
     }
+}
+
+/// The items of `all` whose flags in `is_removed` are false.
+fn kept<T: Copy>(all: &[T], is_removed: &[bool]) -> Vec<T> {
+    (all.iter().zip(is_removed))
+        .filter(|&(_, &removed)| !removed)
+        .map(|(x, _)| *x)
+        .collect()
 }
 
 /// The Delaunay tetrahedralization of `points`, the first `n_samples` of them samples.
