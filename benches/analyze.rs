@@ -3,7 +3,8 @@
 //! Delaunay tetrahedralization alone, five points removed from it in place (with the rebuild it
 //! replaced beside it), and the convex hull of 10,000 points (with parry's, which ours
 //! replaced, beside it, and the widening by the normals), a noisy mesh moved onto its points,
-//! the mesh's supported area and the points on thin walls (issue 30); and issue 5's whole
+//! the mesh's supported area and the points on thin walls, and meshing with creases put back
+//! and inflated as thin solids (issue 30); and issue 5's whole
 //! grasp for 10,000-point clouds.
 //! Run with `cargo bench --bench analyze`.
 //!
@@ -128,12 +129,37 @@ fn benches(c: &mut Criterion) {
         group.bench_function(format!("mesh {id}, 2000 points without normals"), |b| {
             b.iter(|| reconstruct(black_box(&bare), &ReconstructOptions::default()))
         });
+        // Issue 30's meshings of a cloud with measured normals (docs/method.md, *Mesh*): with
+        // its creases put back, and inflated as thin solids (the planner builds the latter
+        // beside the former when the walls are thin, on the other core).
+        let options = ReconstructOptions::default();
+        let measured = cloud.normals().expect("the dev full clouds have normals");
+        group.bench_function(format!("mesh {id}, 2000 points, creases put back"), |b| {
+            b.iter(|| {
+                Tetrahedralization::new(black_box(cloud.points()), &options)
+                    .and_then(|t| t.with_creases(measured).surface(Some(measured), &options))
+            })
+        });
+        let offset = THIN_WALL_REACH * spacing / 2.0;
+        group.bench_function(
+            format!("mesh {id}, 2000 points, inflated as thin solids"),
+            |b| {
+                b.iter(|| {
+                    Tetrahedralization::inflated(
+                        black_box(cloud.points()),
+                        measured,
+                        offset,
+                        &options,
+                    )
+                    .and_then(|t| t.with_creases(measured).surface(Some(measured), &options))
+                })
+            },
+        );
         group.bench_function(format!("delaunay {id}, 2000 points"), |b| {
             b.iter(|| Delaunay3::new(black_box(cloud.points())))
         });
         // Re-closing without five points (as long-face spikes are removed): in place, and
         // rebuilt from the rest as before.
-        let options = ReconstructOptions::default();
         let tetrahedra = Tetrahedralization::new(cloud.points(), &options).expect("a solid");
         let removed = [100, 500, 900, 1300, 1700];
         let kept: Vec<Point> = (cloud.points().iter().enumerate())

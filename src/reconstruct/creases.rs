@@ -206,14 +206,14 @@ mod tests {
             [2, 3, 8],
             [2, 8, 7],
         ];
-        // The chamfer's vertices carry the normals of the faces they were measured on: the
-        // x = 1 face for 2 and 7, the y = 1 face for 3 and 8; the others have none.
+        // The vertices on the x = 1 and y = 1 faces carry those faces' normals; 0 and 5,
+        // on the axis, have none.
         let mesh = TriMesh::new(vertices, faces);
         let mut normals = vec![Vector::zeros(); mesh.vertices.len()];
-        for v in [2, 7] {
+        for v in [1, 2, 6, 7] {
             normals[v] = Vector::x();
         }
-        for v in [3, 8] {
+        for v in [3, 4, 8, 9] {
             normals[v] = Vector::y();
         }
         (mesh, normals)
