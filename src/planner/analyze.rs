@@ -67,12 +67,11 @@ impl Default for AnalyzeOptions {
 impl AnalyzeOptions {
     /// These options for a scene's completed cloud: its mesh spans what no camera saw, and
     /// the scene's observed fraction says how much, so its unsupported faces are reported,
-    /// not refused; its normals are no measure of thin walls or creases.
+    /// not refused; its normals are no measure of thin walls.
     pub fn for_completion(&self) -> Self {
         let mut options = self.clone();
         options.reconstruct.max_unsupported_area = 1.0;
         options.reconstruct.thin_solids = false;
-        options.reconstruct.creases = false;
         options
     }
 }
@@ -362,7 +361,8 @@ fn build_mesh(
         // Paper II-B2: mesh the sparse cloud, subdivide its triangles, then decimate.
         let measured = smoothed(clean, timings);
         // The rough mesh is interpolated along its vertices' normals, which a crease's
-        // vertices lack: with its creases put back, the sparse random_946 swelled by 11.5 %.
+        // vertices lack: with its creases put back, the sparse random_946 swelled by 11.5 %
+        // (docs/method.md, *Mesh*, "Creases put back").
         let rough_options = ReconstructOptions {
             min_confidence: 0.0,
             creases: false,
@@ -608,7 +608,8 @@ fn guided_mesh(
 /// The mesh of `points` guided by their outward `normals`. When enough of them lie on walls
 /// thinner than the thin-wall reach ([`THIN_WALL_WARNING`]) and the options ask for thin
 /// solids ([`ReconstructOptions::thin_solids`]), they are meshed a second time
-/// inflated by half the reach, as thin solids ([`Tetrahedralization::inflated`]), and the mesh
+/// inflated by half the reach, as thin solids ([`Tetrahedralization::inflated`]) with their
+/// creases put back ([`ReconstructOptions::creases`]), and the mesh
 /// that encloses less volume is kept: both pass through the points, and where a wall is too
 /// thin for the labelling, its mesh bridges the space beside the wall. Inflated, a concave
 /// corner's faces reach farther across it: kept always, the 800-point servo horn swelled by
@@ -619,10 +620,7 @@ fn guided_by_normals(
     options: &ReconstructOptions,
 ) -> Result<Guided, PlanError> {
     let meshed = |tetrahedra: Result<Tetrahedralization, ReconstructError>| {
-        let tetrahedra = match options.creases {
-            true => tetrahedra?.with_creases(normals),
-            false => tetrahedra?,
-        };
+        let tetrahedra = tetrahedra?;
         let mesh = tetrahedra.surface(Some(normals), options)?;
         let volume = MassProperties::of(&mesh.mesh).map_or(Real::INFINITY, |m| m.volume);
         Ok::<_, ReconstructError>((volume, mesh, tetrahedra))
@@ -638,9 +636,11 @@ fn guided_by_normals(
         || {
             thin_reach.map(|reach| {
                 let offset = reach / 2.0;
-                meshed(Tetrahedralization::inflated(
-                    points, normals, offset, options,
-                ))
+                let inflated = Tetrahedralization::inflated(points, normals, offset, options);
+                meshed(inflated.map(|t| match options.creases {
+                    true => t.with_creases(normals),
+                    false => t,
+                }))
             })
         },
     );

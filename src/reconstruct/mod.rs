@@ -18,9 +18,9 @@
 //!    bounds the confidence from the other side.
 //!
 //! Walls thinner than the sampling are meshed inflated and then moved back onto their points
-//! ([`Tetrahedralization::inflated`], `thin_solid.rs`); the sharp edges of a cloud with
-//! measured normals are put back where the faces between its samples cut them off
-//! ([`Tetrahedralization::with_creases`], `creases.rs`).
+//! ([`Tetrahedralization::inflated`], `thin_solid.rs`), and get back the sharp edges that
+//! the faces between their samples cut off ([`Tetrahedralization::with_creases`],
+//! `creases.rs`).
 
 mod boundary;
 mod circumspheres;
@@ -72,11 +72,10 @@ pub struct ReconstructOptions {
     /// cameras saw, and with thin solids the two-view completions' median volume error went
     /// from 5.6 % to 10.0 %.
     pub thin_solids: bool,
-    /// Whether the meshes of a cloud with measured normals get back the sharp edges that
-    /// the faces between its samples cut off ([`Tetrahedralization::with_creases`]; default
-    /// true). A scene's completion sets false, for the same reason as above (with creases,
-    /// its two-view median went from 5.6 % to 7.7 %), and so does a sparse cloud's rough
-    /// mesh, which is interpolated along normals that a crease's vertices do not have.
+    /// Whether a thin-solid mesh gets back the sharp edges that the faces between its
+    /// samples cut off ([`Tetrahedralization::with_creases`]; default true). A sparse
+    /// cloud's rough mesh sets false: it is interpolated along normals that a crease's
+    /// vertices do not have.
     pub creases: bool,
 }
 
