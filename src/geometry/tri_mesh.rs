@@ -132,6 +132,17 @@ impl TriMesh {
             .collect()
     }
 
+    /// Each vertex's faces, by index.
+    pub fn vertex_faces(&self) -> Vec<Vec<u32>> {
+        let mut faces_of = vec![Vec::new(); self.vertices.len()];
+        for (f, face) in self.faces.iter().enumerate() {
+            for &v in face {
+                faces_of[v as usize].push(f as u32);
+            }
+        }
+        faces_of
+    }
+
     /// The centroid of face `f`.
     pub fn face_center(&self, f: usize) -> Point {
         let [a, b, c] = self.triangle(f);

@@ -33,27 +33,19 @@ pub fn put_back(mesh: &mut TriMesh, vertex_source: &mut Vec<u32>, normals: &[Vec
     let mut edges: Vec<(u32, u32)> = (mesh.faces.iter())
         .flat_map(|&[a, b, c]| [(a, b), (b, c), (c, a)])
         .filter(|&(u, w)| u < w)
-        .filter(|&(u, w)| {
-            let (Some(nu), Some(nw)) = (normal_of(u, vertex_source), normal_of(w, vertex_source))
-            else {
-                return false;
-            };
-            nu.dot(&nw) < min_cos
-        })
         .collect();
     edges.sort_unstable();
     edges.dedup();
-    let mut faces_of: Vec<Vec<u32>> = vec![Vec::new(); mesh.vertices.len()];
-    for (f, face) in mesh.faces.iter().enumerate() {
-        for &v in face {
-            faces_of[v as usize].push(f as u32);
-        }
-    }
+    let mut faces_of = mesh.vertex_faces();
+    // The mesh's own edges; those a split makes run along a crease or beside one.
     for (u, w) in edges {
         let (Some(nu), Some(nw)) = (normal_of(u, vertex_source), normal_of(w, vertex_source))
         else {
             continue;
         };
+        if nu.dot(&nw) >= min_cos {
+            continue;
+        }
         let (pu, pw) = (mesh.vertices[u as usize], mesh.vertices[w as usize]);
         // A crease lies between two flat faces: each end has a neighbour beyond it, away from
         // the other end, that shares its normal. Where the normals turn from every vertex to

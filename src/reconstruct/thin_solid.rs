@@ -49,12 +49,7 @@ pub fn deflate(mesh: &mut TriMesh, vertex_source: &mut Vec<u32>, samples: &[Poin
         is_vertex[s as usize] = true;
     }
     let tree = kd_tree(&mesh.vertices);
-    let mut faces_of: Vec<Vec<u32>> = vec![Vec::new(); mesh.vertices.len()];
-    for (f, face) in mesh.faces.iter().enumerate() {
-        for &v in face {
-            faces_of[v as usize].push(f as u32);
-        }
-    }
+    let mut faces_of = mesh.vertex_faces();
     // The samples deepest in the cut-off corners first: they carve the corner out, and the
     // shallower ones then refine the faces that carving made.
     let mut left: Vec<(Real, usize)> = (0..samples.len())
