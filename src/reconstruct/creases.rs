@@ -99,10 +99,15 @@ pub fn put_back(mesh: &mut TriMesh, vertex_source: &mut Vec<u32>, normals: &[Vec
         mesh.faces[f] = split[0];
         mesh.faces[g] = other[0];
         mesh.faces.extend([split[1], other[1]]);
-        // u keeps f and g; w trades them for f2 and g2; x gains f2, y gains g2.
-        let of_w = &mut faces_of[w as usize];
-        of_w.retain(|&h| h != f as u32 && h != g as u32);
-        of_w.extend([f2, g2]);
+        // u keeps f and trades g for g2; w keeps g and trades f for f2; x gains f2, y gains
+        // g2.
+        let mut trade = |v: u32, old: usize, new: u32| {
+            let of_v = &mut faces_of[v as usize];
+            of_v.retain(|&h| h != old as u32);
+            of_v.push(new);
+        };
+        trade(u, g, g2);
+        trade(w, f, f2);
         faces_of[x as usize].push(f2);
         faces_of[y as usize].push(g2);
         faces_of.push(vec![f as u32, f2, g as u32, g2]);
