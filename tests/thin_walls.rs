@@ -209,8 +209,8 @@ fn a_thin_walled_volume_far_off_is_never_answered_without_a_warning() {
 
 /// The clean full clouds' 2 mm walls, meshed as thin solids (inflated, then moved back onto
 /// their points) with their creases put back, are within 10 % of their volumes; the
-/// u-channel was +13.8 % before. The tray, whose mesh still cuts across some of its inner
-/// corners, is warned of and within 20 % (+26.4 % without its creases).
+/// u-channel was +13.8 % before the thin solids, and the tray +17.2 % before the creases'
+/// splits were passed over until none was left (+26.4 % without its creases).
 #[test]
 fn clean_two_millimetre_walls_are_meshed_as_thin_solids_within_ten_percent() {
     for (family, mesh) in families(0.002) {
@@ -219,13 +219,6 @@ fn clean_two_millimetre_walls_are_meshed_as_thin_solids_within_ten_percent() {
         let answer = analyze_shape(&cloud, &AnalyzeOptions::default(), &Cancel::new()).unwrap();
         let error = answer.object.volume / truth - 1.0;
         eprintln!("{family}: {:+.1} %", 100.0 * error);
-        let bound = match family {
-            "tray" => {
-                assert!(!answer.object.warnings.is_empty(), "tray unwarned");
-                0.20
-            }
-            _ => 0.10,
-        };
-        assert!(error.abs() <= bound, "{family}: {:+.1} %", 100.0 * error);
+        assert!(error.abs() <= 0.10, "{family}: {:+.1} %", 100.0 * error);
     }
 }

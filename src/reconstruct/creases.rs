@@ -26,92 +26,114 @@ const MAX_REACH: Real = 1.0;
 /// four faces the split makes turns against the two it replaces. `normals` are the
 /// samples' outward normals (zero where unknown), vertex v being sample `vertex_source[v]`;
 /// each new vertex is listed as the sample of the edge's end nearer to it.
+///
+/// A split refused because it would fold a face over is often made once the edges beside it
+/// are split, so the mesh's own edges are passed over until a pass splits none (the 2 mm
+/// tray of `tests/thin_walls.rs`: +11.9 % after one pass, +6.4 % after the last). Edges that
+/// end at a crease point are left: they run along the crease or to it.
 pub fn put_back(mesh: &mut TriMesh, vertex_source: &mut Vec<u32>, normals: &[Vector]) {
+    let own = mesh.vertices.len() as u32;
+    let mut faces_of = mesh.vertex_faces();
+    loop {
+        let mut edges: Vec<(u32, u32)> = (mesh.faces.iter())
+            .flat_map(|&[a, b, c]| [(a, b), (b, c), (c, a)])
+            .filter(|&(u, w)| u < w && w < own)
+            .collect();
+        edges.sort_unstable();
+        edges.dedup();
+        let splits = (edges.into_iter())
+            .filter(|&(u, w)| split_at_crease(mesh, vertex_source, &mut faces_of, normals, u, w))
+            .count();
+        if splits == 0 {
+            return;
+        }
+    }
+}
+
+/// Splits the edge `u`–`w` at its crease point when it crosses a crease (see [`put_back`]),
+/// keeping `faces_of`, every vertex's faces, up to date. Whether it did.
+fn split_at_crease(
+    mesh: &mut TriMesh,
+    vertex_source: &mut Vec<u32>,
+    faces_of: &mut Vec<Vec<u32>>,
+    normals: &[Vector],
+    u: u32,
+    w: u32,
+) -> bool {
     let normal_of =
         |v: u32, source: &[u32]| (normals[source[v as usize] as usize]).try_normalize(0.0);
     let (min_cos, min_flat) = (CREASE_ANGLE.cos(), FLAT_ANGLE.cos());
-    let mut edges: Vec<(u32, u32)> = (mesh.faces.iter())
-        .flat_map(|&[a, b, c]| [(a, b), (b, c), (c, a)])
-        .filter(|&(u, w)| u < w)
-        .collect();
-    edges.sort_unstable();
-    edges.dedup();
-    let mut faces_of = mesh.vertex_faces();
-    // The mesh's own edges; those a split makes run along a crease or beside one.
-    for (u, w) in edges {
-        let (Some(nu), Some(nw)) = (normal_of(u, vertex_source), normal_of(w, vertex_source))
-        else {
-            continue;
-        };
-        if nu.dot(&nw) >= min_cos {
-            continue;
-        }
-        let (pu, pw) = (mesh.vertices[u as usize], mesh.vertices[w as usize]);
-        // A crease lies between two flat faces: each end has a neighbour beyond it, away from
-        // the other end, that shares its normal. Where the normals turn from every vertex to
-        // the next, the surface is round, sampled too coarsely for its curvature.
-        let flat_beyond = |v: u32, nv: Vector, other: Point| {
-            let pv = mesh.vertices[v as usize];
-            (faces_of[v as usize].iter())
-                .flat_map(|&f| mesh.faces[f as usize])
-                .filter(|&n| n != v)
-                .any(|n| {
-                    let away = (mesh.vertices[n as usize] - pv).dot(&(other - pv)) < 0.0;
-                    let flat =
-                        normal_of(n, vertex_source).is_some_and(|nn| nn.dot(&nv) >= min_flat);
-                    away && flat
-                })
-        };
-        if !(flat_beyond(u, nu, pw) && flat_beyond(w, nw, pu)) {
-            continue;
-        }
-        let Some(c) = crease_point(pu, nu, pw, nw) else {
-            continue;
-        };
-        let Some([(f, x), (g, y)]) = faces_across(mesh, &faces_of, u, w) else {
-            continue;
-        };
-        // f is [u, w, x] and g is [w, u, y], up to rotation; v is the crease point. The split
-        // must not fold a face over against the surface.
-        let v = mesh.vertices.len() as u32;
-        let split = [[u, v, x], [v, w, x]];
-        let other = [[w, v, y], [v, u, y]];
-        let at = |v: u32| match v as usize == mesh.vertices.len() {
-            true => c,
-            false => mesh.vertices[v as usize],
-        };
-        // The surface's direction at the edge: the two faces' unit normals summed.
-        let along = mesh.face_normal(f) + mesh.face_normal(g);
-        let faces_along = split.iter().chain(&other).all(|&face| {
-            let [a, b, d] = face.map(at);
-            (b - a).cross(&(d - a)).dot(&along) > 0.0
-        });
-        if !faces_along {
-            continue;
-        }
-        mesh.vertices.push(c);
-        let nearer = match (c - pu).norm() <= (c - pw).norm() {
-            true => u,
-            false => w,
-        };
-        vertex_source.push(vertex_source[nearer as usize]);
-        let (f2, g2) = (mesh.faces.len() as u32, mesh.faces.len() as u32 + 1);
-        mesh.faces[f] = split[0];
-        mesh.faces[g] = other[0];
-        mesh.faces.extend([split[1], other[1]]);
-        // u keeps f and trades g for g2; w keeps g and trades f for f2; x gains f2, y gains
-        // g2.
-        let mut trade = |v: u32, old: usize, new: u32| {
-            let of_v = &mut faces_of[v as usize];
-            of_v.retain(|&h| h != old as u32);
-            of_v.push(new);
-        };
-        trade(u, g, g2);
-        trade(w, f, f2);
-        faces_of[x as usize].push(f2);
-        faces_of[y as usize].push(g2);
-        faces_of.push(vec![f as u32, f2, g as u32, g2]);
+    let (Some(nu), Some(nw)) = (normal_of(u, vertex_source), normal_of(w, vertex_source)) else {
+        return false;
+    };
+    if nu.dot(&nw) >= min_cos {
+        return false;
     }
+    let (pu, pw) = (mesh.vertices[u as usize], mesh.vertices[w as usize]);
+    // A crease lies between two flat faces: each end has a neighbour beyond it, away from
+    // the other end, that shares its normal. Where the normals turn from every vertex to
+    // the next, the surface is round, sampled too coarsely for its curvature.
+    let flat_beyond = |v: u32, nv: Vector, other: Point| {
+        let pv = mesh.vertices[v as usize];
+        (faces_of[v as usize].iter())
+            .flat_map(|&f| mesh.faces[f as usize])
+            .filter(|&n| n != v)
+            .any(|n| {
+                let away = (mesh.vertices[n as usize] - pv).dot(&(other - pv)) < 0.0;
+                let flat = normal_of(n, vertex_source).is_some_and(|nn| nn.dot(&nv) >= min_flat);
+                away && flat
+            })
+    };
+    if !(flat_beyond(u, nu, pw) && flat_beyond(w, nw, pu)) {
+        return false;
+    }
+    let Some(c) = crease_point(pu, nu, pw, nw) else {
+        return false;
+    };
+    let Some([(f, x), (g, y)]) = faces_across(mesh, faces_of, u, w) else {
+        return false;
+    };
+    // f is [u, w, x] and g is [w, u, y], up to rotation; v is the crease point. The split
+    // must not fold a face over against the surface.
+    let v = mesh.vertices.len() as u32;
+    let split = [[u, v, x], [v, w, x]];
+    let other = [[w, v, y], [v, u, y]];
+    let at = |v: u32| match v as usize == mesh.vertices.len() {
+        true => c,
+        false => mesh.vertices[v as usize],
+    };
+    // The surface's direction at the edge: the two faces' unit normals summed.
+    let along = mesh.face_normal(f) + mesh.face_normal(g);
+    let faces_along = split.iter().chain(&other).all(|&face| {
+        let [a, b, d] = face.map(at);
+        (b - a).cross(&(d - a)).dot(&along) > 0.0
+    });
+    if !faces_along {
+        return false;
+    }
+    mesh.vertices.push(c);
+    let nearer = match (c - pu).norm() <= (c - pw).norm() {
+        true => u,
+        false => w,
+    };
+    vertex_source.push(vertex_source[nearer as usize]);
+    let (f2, g2) = (mesh.faces.len() as u32, mesh.faces.len() as u32 + 1);
+    mesh.faces[f] = split[0];
+    mesh.faces[g] = other[0];
+    mesh.faces.extend([split[1], other[1]]);
+    // u keeps f and trades g for g2; w keeps g and trades f for f2; x gains f2, y gains
+    // g2.
+    let mut trade = |v: u32, old: usize, new: u32| {
+        let of_v = &mut faces_of[v as usize];
+        of_v.retain(|&h| h != old as u32);
+        of_v.push(new);
+    };
+    trade(u, g, g2);
+    trade(w, f, f2);
+    faces_of[x as usize].push(f2);
+    faces_of[y as usize].push(g2);
+    faces_of.push(vec![f as u32, f2, g as u32, g2]);
+    true
 }
 
 /// The point nearest to the midpoint of `pu`–`pw` on the line where the planes through `pu`
@@ -229,6 +251,30 @@ mod tests {
         let after = MassProperties::of(&mesh).unwrap().volume;
         assert!((after - 1.0).abs() < 1e-9, "{after}");
         assert_eq!(source.len(), mesh.vertices.len());
+    }
+
+    #[test]
+    fn each_split_leaves_every_vertex_with_the_faces_it_is_on() {
+        let (mut mesh, normals) = chamfered_cube();
+        let mut source: Vec<u32> = (0..mesh.vertices.len() as u32).collect();
+        let mut faces_of = mesh.vertex_faces();
+        let sorted = |lists: &[Vec<u32>]| -> Vec<Vec<u32>> {
+            (lists.iter())
+                .map(|l| {
+                    let mut l = l.clone();
+                    l.sort_unstable();
+                    l
+                })
+                .collect()
+        };
+        let mut splits = 0;
+        for (u, w) in [(2, 3), (7, 8), (2, 8)] {
+            if split_at_crease(&mut mesh, &mut source, &mut faces_of, &normals, u, w) {
+                splits += 1;
+                assert_eq!(sorted(&faces_of), sorted(&mesh.vertex_faces()), "after {u}-{w}");
+            }
+        }
+        assert_eq!(splits, 3, "splits");
     }
 
     #[test]
