@@ -271,7 +271,11 @@ mod tests {
         for (u, w) in [(2, 3), (7, 8), (2, 8)] {
             if split_at_crease(&mut mesh, &mut source, &mut faces_of, &normals, u, w) {
                 splits += 1;
-                assert_eq!(sorted(&faces_of), sorted(&mesh.vertex_faces()), "after {u}-{w}");
+                assert_eq!(
+                    sorted(&faces_of),
+                    sorted(&mesh.vertex_faces()),
+                    "after {u}-{w}"
+                );
             }
         }
         assert_eq!(splits, 3, "splits");
