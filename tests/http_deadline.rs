@@ -59,7 +59,8 @@ async fn a_deadline_that_passes_in_the_triplet_search_gets_503_in_time_and_frees
     let duck = data_file("objects/duck/full.ply");
     let long_search = "/v1/grasp?samples=100000&threshold=inf&learn=false";
     // How long the request takes to reach the search (the whole analysis, and one sample),
-    // and how long 400 samples of the search take, for choosing a deadline in the search.
+    // and how long 400 samples of the search take, for choosing a deadline in the search. One
+    // sample may form no triplet (422 `no_grasp`); it has reached the search all the same.
     let unhurried = TestServer::start(|_| {}).await;
     let mut to_search = Duration::ZERO;
     for _ in 0..3 {
@@ -71,7 +72,11 @@ async fn a_deadline_that_passes_in_the_triplet_search_gets_503_in_time_and_frees
                 duck.clone(),
             )
             .await;
-        assert_eq!(response.status(), 200);
+        if response.status() != 200 {
+            assert_eq!(response.status(), 422);
+            let body: serde_json::Value = response.json().await.unwrap();
+            assert_eq!(body["error"]["code"], "no_grasp", "{body}");
+        }
         to_search = to_search.max(started.elapsed());
     }
     let response = unhurried

@@ -153,7 +153,7 @@ fn held(two_views: bool) -> (usize, usize, Vec<String>) {
 }
 
 /// Grasps that hold, at least, from view a alone: a floor under what the pipeline reaches
-/// (20 of 30 measured), far under what issue 25 asks for (27 of 30). The misses
+/// (19 of 30 measured), far under what issue 25 asks for (27 of 30). The misses
 /// are contacts on completed surface that the completion got wrong, observed contacts at the
 /// object's edges, and grasps whose closure does not survive the true normals.
 const ONE_VIEW_FLOOR: usize = 18;

@@ -1,5 +1,6 @@
 //! A grasp for an unknown object (the last two cases of the paper's Table I): the analysis,
-//! then the triplet search on the whole object (simple) or on its parts (complex).
+//! then the triplet search on the whole object (simple) or on its parts and the whole
+//! (complex).
 
 use serde::{Deserialize, Serialize};
 
@@ -15,7 +16,7 @@ pub enum Case {
     Known,
     /// Convexity ≥ 0.85: searched on the whole object.
     UnknownSimple,
-    /// Convexity < 0.85: segmented, searched on the parts.
+    /// Convexity < 0.85: segmented, searched on the parts and the whole.
     UnknownComplex,
 }
 
@@ -68,7 +69,7 @@ pub fn plan(cloud: &PointCloud, options: &PlanOptions, cancel: &Cancel) -> Resul
 }
 
 /// The unknown cases of Table I on an analysed object: segmentation when it is complex, then
-/// the triplet search on the whole or on its parts.
+/// the triplet search on the whole, or on its parts and the whole.
 pub fn search(
     analysis: Analysis,
     options: &PlanOptions,
@@ -95,15 +96,15 @@ pub fn search_in(
         .map(|p| &p.mesh)
         .collect();
     // The case is the object's convexity (paper III); a complex object that no cut improved
-    // is searched whole.
+    // is searched whole. One that was cut is searched on its parts and, beside them, on the
+    // whole (not in the paper; docs/method.md, *The three cases*).
     let case = match analysis.object.convexity < options.analyze.segment.complexity_threshold {
         true => Case::UnknownComplex,
         false => Case::UnknownSimple,
     };
-    let parts = if parts.len() > 1 {
-        parts
-    } else {
-        vec![&analysis.mesh]
+    let parts = match parts.len() > 1 {
+        true => parts.into_iter().chain([&analysis.mesh]).collect(),
+        false => vec![&analysis.mesh],
     };
     let object = ObjectFrame::with_center(&analysis.mesh, analysis.mass.center_of_mass);
     let stop = || cancel.is_cancelled();
