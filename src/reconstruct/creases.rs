@@ -121,8 +121,7 @@ fn split_at_crease(
     mesh.faces[f] = split[0];
     mesh.faces[g] = other[0];
     mesh.faces.extend([split[1], other[1]]);
-    // u keeps f and trades g for g2; w keeps g and trades f for f2; x gains f2, y gains
-    // g2.
+    // u keeps f and trades g for g2; w keeps g and trades f for f2; x gains f2, y gains g2.
     let mut trade = |v: u32, old: usize, new: u32| {
         let of_v = &mut faces_of[v as usize];
         of_v.retain(|&h| h != old as u32);
