@@ -28,23 +28,22 @@ const MAX_REACH: Real = 1.0;
 /// each new vertex is listed as the sample of the edge's end nearer to it.
 ///
 /// A split refused because it would fold a face over is often made once the edges beside it
-/// are split, so the mesh's own edges are passed over until a pass splits none (the 2 mm
-/// tray of `tests/thin_walls.rs`: +11.9 % after one pass, +6.4 % after the last). Edges that
-/// end at a crease point are left: they run along the crease or to it.
+/// are split, so the mesh's own edges that are left are passed over until a pass splits
+/// none (the 2 mm tray of `tests/thin_walls.rs`: +11.9 % after one pass, +6.4 % after the
+/// last). A split removes only its own edge and adds only edges that end at its crease
+/// point, which run along the crease or to it and are left.
 pub fn put_back(mesh: &mut TriMesh, vertex_source: &mut Vec<u32>, normals: &[Vector]) {
-    let own = mesh.vertices.len() as u32;
+    let mut edges: Vec<(u32, u32)> = (mesh.faces.iter())
+        .flat_map(|&[a, b, c]| [(a, b), (b, c), (c, a)])
+        .filter(|&(u, w)| u < w)
+        .collect();
+    edges.sort_unstable();
+    edges.dedup();
     let mut faces_of = mesh.vertex_faces();
     loop {
-        let mut edges: Vec<(u32, u32)> = (mesh.faces.iter())
-            .flat_map(|&[a, b, c]| [(a, b), (b, c), (c, a)])
-            .filter(|&(u, w)| u < w && w < own)
-            .collect();
-        edges.sort_unstable();
-        edges.dedup();
-        let splits = (edges.into_iter())
-            .filter(|&(u, w)| split_at_crease(mesh, vertex_source, &mut faces_of, normals, u, w))
-            .count();
-        if splits == 0 {
+        let before = edges.len();
+        edges.retain(|&(u, w)| !split_at_crease(mesh, vertex_source, &mut faces_of, normals, u, w));
+        if edges.len() == before {
             return;
         }
     }
