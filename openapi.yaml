@@ -1271,7 +1271,7 @@ components:
           allOf:
             - $ref: '#/components/schemas/Vec3'
         observed:
-          description: "A scene's grasp only: the contact lies on measured surface (within the tolerance of `observed_fraction`), not on completed surface."
+          description: "A scene's grasp only: the contact lies on surface a camera saw: within the tolerance of `observed_fraction` of a measured point and, when every view's viewpoint is known, facing one of them. False on completed surface, and on the unseen side of a silhouette near its rim's points."
           type: boolean
     Hand:
       type: object

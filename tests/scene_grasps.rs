@@ -78,6 +78,17 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
     // Each contact's distance to the true surface, mm, and whether the answer said it was
     // observed (o) or on completed surface (c).
     let seen = observed.unwrap_or_default();
+    // No camera sees surface that faces away from it: such a contact is not observed.
+    for (c, o) in grasp.contacts.iter().zip(&seen) {
+        let faces = |v: &View| {
+            v.viewpoint
+                .is_some_and(|e| c.normal.dot(&(e - c.position)) > 0.0)
+        };
+        assert!(
+            !*o || views.iter().any(faces),
+            "{id}: a contact facing away from every camera is said to be observed"
+        );
+    }
     let offsets: Vec<String> = (grasp.contacts.iter().zip(&seen))
         .map(|(c, o)| {
             let tag = if *o { "o" } else { "c" };

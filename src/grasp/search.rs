@@ -107,8 +107,8 @@ pub fn plan_grasp(
 
 /// [`plan_grasp`] in a scene's `workspace`: a candidate is feasible only when the workspace
 /// admits it (see [`Workspace::admits`]); the search stops only at a feasible grasp whose
-/// contacts are all observed, and otherwise takes the best feasible force-closure grasp with
-/// the fewest contacts on completed surface.
+/// contacts the measurements all support ([`Workspace::unsupported`]), and otherwise takes the
+/// best feasible force-closure grasp with the fewest contacts on completed surface.
 pub fn plan_grasp_in(
     parts: &[&TriMesh],
     object: &ObjectFrame,
@@ -295,7 +295,7 @@ pub fn plan_grasp_in(
                 s.quality.force_closure && s.quality.eps >= options.threshold,
             ) {
                 let hand = hand_of(i, &contacts, &mut stats);
-                if feasible(&contacts, &hand) && workspace.unobserved(contacts.as_slice()) == 0 {
+                if feasible(&contacts, &hand) && workspace.unsupported(contacts.as_slice()) == 0 {
                     chosen = Some((i, hand));
                     stats.reached_threshold = true;
                     break 'blocks;
@@ -311,14 +311,14 @@ pub fn plan_grasp_in(
             .filter(|&i| samples[i].quality.force_closure)
             .collect();
         sort_best_first(&mut order, &samples);
-        // In a scene, grasps on observed surface first: fewest contacts on completed surface,
+        // In a scene, grasps on measured surface first: fewest contacts on completed surface,
         // then the best eps (a stable sort keeps the eps order within each count).
         let mut preferred = order.clone();
         if !workspace.is_free() {
             preferred.sort_by_key(|&i| {
                 samples[i]
                     .contacts
-                    .map_or(3, |c| workspace.unobserved(c.as_slice()))
+                    .map_or(3, |c| workspace.unsupported(c.as_slice()))
             });
         }
         for &i in &preferred {
@@ -401,21 +401,22 @@ pub fn plan_grasp_in(
             .collect();
         sort_best_first(&mut others, &samples);
         if !workspace.is_free() {
-            // In a scene, the samples on observed surface first (a stable sort).
+            // In a scene, the samples on measured surface first (a stable sort).
             others.sort_by_key(|&i| {
                 samples[i]
                     .contacts
-                    .map_or(3, |c| workspace.unobserved(c.as_slice()))
+                    .map_or(3, |c| workspace.unsupported(c.as_slice()))
             });
         }
         // In a scene, also the best samples with one contact more on completed surface than
         // the chosen one, in case no grasp at its count keeps its closure under the
         // perturbations (outside a scene every count is 0, and there are none).
-        let floor = workspace.unobserved(contacts.as_slice());
+        let floor = workspace.unsupported(contacts.as_slice());
         let ceiling = floor + 1;
         let mut wider: Vec<usize> = (others.iter().copied())
             .filter(|&i| {
-                (samples[i].contacts).is_some_and(|c| workspace.unobserved(c.as_slice()) == ceiling)
+                (samples[i].contacts)
+                    .is_some_and(|c| workspace.unsupported(c.as_slice()) == ceiling)
             })
             .collect();
         wider.truncate(options.polish);
@@ -436,17 +437,17 @@ pub fn plan_grasp_in(
         let mut polished = polish(&candidates, &part_rays, &surfaces, &quality_of, options);
         if !workspace.is_free() {
             // In a scene, grasps whose closure survives the perturbations first, then those
-            // that are not weak, then those on observed surface (a stable sort keeps the
+            // that are not weak, then those on measured surface (a stable sort keeps the
             // ranking), and none that refinement moved onto more completed surface than
             // allowed.
             polished.sort_by_key(|p| {
                 (
                     !p.robustness.force_closure_kept,
                     p.quality.eps < WEAK_QUALITY,
-                    workspace.unobserved(&p.contacts),
+                    workspace.unsupported(&p.contacts),
                 )
             });
-            polished.retain(|p| workspace.unobserved(&p.contacts) <= ceiling);
+            polished.retain(|p| workspace.unsupported(&p.contacts) <= ceiling);
         }
         // Each candidate in rank order: the end of its climb if the hand takes it, else the
         // latest earlier state the hand takes. The first end taken stops the walk; the best
@@ -460,7 +461,7 @@ pub fn plan_grasp_in(
                 .find_map(|(k, (contacts, quality))| {
                     let fingers = Fingers::from_slice(contacts)?;
                     let hand = configure(&fingers, &mut stats);
-                    let admitted = workspace.unobserved(contacts) <= ceiling;
+                    let admitted = workspace.unsupported(contacts) <= ceiling;
                     (admitted && feasible(&fingers, &hand)).then_some((k, fingers, *quality, hand))
                 });
             let Some((k, fingers, quality, hand)) = reached else {
@@ -476,7 +477,7 @@ pub fn plan_grasp_in(
             let rank = (
                 kept,
                 quality.eps >= WEAK_QUALITY,
-                std::cmp::Reverse(workspace.unobserved(fingers.as_slice())),
+                std::cmp::Reverse(workspace.unsupported(fingers.as_slice())),
                 quality.eps,
             );
             if best.as_ref().is_none_or(|(r, _)| rank > *r) {

@@ -39,11 +39,23 @@ impl Default for WorkspaceOptions {
     }
 }
 
-/// The measured points of the object and how near a contact must be to one to be observed.
+/// The measured points of the object, how near a contact must be to one to be observed, and
+/// the viewpoints they were measured from.
 #[derive(Debug)]
 struct Observed {
     tree: ImmutableKdTree<f64, 3>,
     tolerance: Real,
+    viewpoints: Vec<Point>,
+}
+
+impl Observed {
+    /// Whether a measured point lies within the tolerance of `p`.
+    fn near(&self, p: &Point) -> bool {
+        let nearest = (self.tree.query(&[p.x, p.y, p.z]))
+            .nearest_one::<SquaredEuclidean<f64>>()
+            .execute();
+        nearest.distance.sqrt() <= self.tolerance
+    }
 }
 
 /// What constrains a grasp besides the object: nothing for a whole object
@@ -72,6 +84,7 @@ impl Workspace {
         let observed = (!measured.is_empty()).then(|| Observed {
             tree: kd_tree(measured),
             tolerance,
+            viewpoints: Vec::new(),
         });
         let obstacle_tree = (!obstacles.is_empty()).then(|| kd_tree(&obstacles));
         Self {
@@ -81,6 +94,17 @@ impl Workspace {
             observed,
             options,
         }
+    }
+
+    /// The workspace whose measured points were seen from `viewpoints`: a contact is then
+    /// observed only when its surface also faces one of them. Near a silhouette, the unseen
+    /// side's surface lies within the tolerance of the points of the rim; a camera sees no
+    /// surface that faces away from it.
+    pub fn seen_from(mut self, viewpoints: Vec<Point>) -> Self {
+        if let Some(observed) = self.observed.as_mut() {
+            observed.viewpoints = viewpoints;
+        }
+        self
     }
 
     /// The workspace with the jaws and standoff of the search `grasp` configures.
@@ -95,28 +119,37 @@ impl Workspace {
         self.plane.is_none() && self.obstacles.is_empty() && self.observed.is_none()
     }
 
-    /// Whether each contact lies on observed surface (all true without measured points).
-    pub fn observed(&self, contacts: &[Contact]) -> Vec<bool> {
-        let Some(observed) = &self.observed else {
-            return vec![true; contacts.len()];
-        };
+    /// Whether each contact is supported by the measurements (all true without measured
+    /// points): within the tolerance of a measured point, so that the completion does not
+    /// place it.
+    pub fn supported(&self, contacts: &[Contact]) -> Vec<bool> {
         contacts
             .iter()
-            .map(|c| {
-                let p = c.position;
-                let near = observed
-                    .tree
-                    .query(&[p.x, p.y, p.z])
-                    .nearest_one::<SquaredEuclidean<f64>>()
-                    .execute();
-                near.distance.sqrt() <= observed.tolerance
-            })
+            .map(|c| self.observed.as_ref().is_none_or(|o| o.near(&c.position)))
             .collect()
     }
 
-    /// Contacts on completed (unobserved) surface.
-    pub fn unobserved(&self, contacts: &[Contact]) -> usize {
-        self.observed(contacts).iter().filter(|o| !**o).count()
+    /// Contacts the measurements do not support: on surface the completion placed. The
+    /// search prefers grasps with fewer (docs/method.md, "Scenes: support plane, clusters
+    /// and table-safe grasps").
+    pub fn unsupported(&self, contacts: &[Contact]) -> usize {
+        self.supported(contacts).iter().filter(|s| !**s).count()
+    }
+
+    /// Whether each contact lies on observed surface (all true without measured points):
+    /// supported and, when the viewpoints are known, facing one of them.
+    pub fn observed(&self, contacts: &[Contact]) -> Vec<bool> {
+        let supported = self.supported(contacts);
+        let Some(observed) = &self.observed else {
+            return supported;
+        };
+        let faces_a_viewpoint = |c: &Contact| {
+            observed.viewpoints.is_empty()
+                || (observed.viewpoints.iter()).any(|v| c.normal.dot(&(v - c.position)) > 0.0)
+        };
+        (contacts.iter().zip(supported))
+            .map(|(c, near)| near && faces_a_viewpoint(c))
+            .collect()
     }
 
     /// Whether the grasp can be executed here: every contact a fingertip radius above the
@@ -309,7 +342,7 @@ mod tests {
     }
 
     #[test]
-    fn a_contact_far_from_every_measured_point_is_not_observed() {
+    fn a_contact_far_from_every_measured_point_is_neither_supported_nor_observed() {
         let measured = [Point::new(0.03, 0.0, 0.05)];
         let workspace = Workspace::new(
             None,
@@ -319,5 +352,19 @@ mod tests {
             WorkspaceOptions::default(),
         );
         assert_eq!(workspace.observed(&contacts_at(0.05)), [true, false, false]);
+        assert_eq!(workspace.unsupported(&contacts_at(0.05)), 2);
+    }
+
+    #[test]
+    fn a_contact_facing_away_from_every_viewpoint_is_supported_but_not_observed() {
+        // Both contacts lie on measured points; a camera on +x sees only the one facing +x.
+        let [toward, away] = [1.0, -1.0]
+            .map(|side: Real| Contact::new(Point::new(0.03 * side, 0.0, 0.05), Vector::x() * side));
+        let measured = [toward.position, away.position];
+        let workspace = Workspace::new(None, Vec::new(), &measured, 0.002, Default::default());
+        assert_eq!(workspace.observed(&[toward, away]), [true, true]);
+        let workspace = workspace.seen_from(vec![Point::new(0.5, 0.0, 0.3)]);
+        assert_eq!(workspace.observed(&[toward, away]), [true, false]);
+        assert_eq!(workspace.unsupported(&[toward, away]), 0);
     }
 }

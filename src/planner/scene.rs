@@ -156,7 +156,8 @@ fn analyze_scene(
         &smoothed,
         tolerance,
         WorkspaceOptions::default(),
-    );
+    )
+    .seen_from(viewpoints(views).unwrap_or_default());
     Ok(SceneAnalysis {
         analysis,
         scene: Some(report),
@@ -179,7 +180,7 @@ pub fn analyze_views_segmented(
 
 /// Analyses `input` and searches a grasp on it in the scene's workspace: every contact a
 /// fingertip radius above the plane, the hand clear of the plane and the other clusters,
-/// contacts on observed surface preferred. A whole object is planned as [`super::plan`] does.
+/// contacts on measured surface preferred. A whole object is planned as [`super::plan`] does.
 pub fn plan_views(
     input: &SceneInput,
     options: &PlanOptions,
@@ -322,9 +323,14 @@ fn completion_name(kind: CompletionKind) -> &'static str {
     }
 }
 
+/// Every view's viewpoint, when each one's is known.
+fn viewpoints(views: &[View]) -> Option<Vec<Point>> {
+    views.iter().map(|v| v.viewpoint).collect()
+}
+
 /// The `scene` of the answer.
 fn scene_report(scene: &Scene, views: &[View]) -> SceneReport {
-    let viewpoints_known = views.iter().all(|v| v.viewpoint.is_some());
+    let viewpoints_known = viewpoints(views).is_some();
     let mut warnings = Vec::new();
     if !viewpoints_known {
         warnings.push(
