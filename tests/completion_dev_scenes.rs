@@ -83,7 +83,7 @@ fn volume_error(views: &[ObservedView], truth: f64) -> (f64, CompletionKind) {
     );
     match analyze_shape(
         &completion.cloud,
-        &AnalyzeOptions::default().for_completion(),
+        &AnalyzeOptions::default().for_completion(&completion),
         &Cancel::new(),
     ) {
         Ok(analysis) => (analysis.object.volume / truth - 1.0, completion.kind),
@@ -133,21 +133,22 @@ fn measured() -> (f64, f64, f64, f64) {
     (median_one, worst_one, median_two, worst_two)
 }
 
-/// A regression guard at the level measured (medians 19.0 % and 5.6 %; one view was at
-/// 21.3 % while its shadow volume reached down to the table, and two views at 14.6 % while
-/// their carved shadow volumes completed them): the bounds below are not met yet.
+/// A regression guard at the level measured (medians 15.7 % and 5.9 %, the worst two-view
+/// error 41.9 %; before the mesh left the cameras' free space outside, 19.0 % and 5.6 %, the
+/// worst +374 %): the bounds below are not met yet.
 #[test]
 fn dev_objects_are_completed_to_their_volume_as_well_as_measured() {
-    let (median_one, _, median_two, _) = measured();
+    let (median_one, _, median_two, worst_two) = measured();
     assert!(
-        median_one <= 0.22,
+        median_one <= 0.18,
         "one view: median {:.1} %",
         100.0 * median_one
     );
     assert!(
-        median_two <= 0.07,
-        "two views: median {:.1} %",
-        100.0 * median_two
+        median_two <= 0.07 && worst_two <= 0.5,
+        "two views: median {:.1} %, worst {:.1} %",
+        100.0 * median_two,
+        100.0 * worst_two
     );
 }
 

@@ -110,7 +110,7 @@ fn volume_error(views: &[ObservedView], truth: Real) -> (Real, CompletionKind) {
     };
     match analyze_shape(
         &completion.cloud,
-        &AnalyzeOptions::default().for_completion(),
+        &AnalyzeOptions::default().for_completion(&completion),
         &Cancel::new(),
     ) {
         Ok(analysis) => (analysis.object.volume / truth - 1.0, completion.kind),

@@ -37,8 +37,8 @@ fn qhull_eps(wrenches: &[Wrench]) -> Option<Real> {
     qh.facets().map(|f| -f.offset()).reduce(Real::min)
 }
 
-/// Why the grasp fails on the true object, or `None` when it holds.
-fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
+/// Why the grasp planned with `seed` fails on the true object, or `None` when it holds.
+fn judged(id: &str, views: &[View], object: &Value, seed: u64) -> Option<String> {
     let mesh = read_mesh_file(
         common::data_dir().join(format!("scenes/{id}/mesh.ply")),
         None,
@@ -50,26 +50,24 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
         plane: None,
         target: None,
     };
+    let mut options = PlanOptions::default();
+    options.analyze.seed = seed;
+    options.grasp.seed = seed;
     let ScenePlan {
         plan,
         observed,
         scene: _,
-    } = match plan_views(
-        &input,
-        &PlanOptions::default(),
-        &SceneOptions::default(),
-        &Cancel::new(),
-    ) {
+    } = match plan_views(&input, &options, &SceneOptions::default(), &Cancel::new()) {
         Ok(plan) => plan,
         Err(e) => return Some(format!("no plan: {e}")),
     };
     let grasp = &plan.grasp.grasp;
     // A grasp whose closure does not survive the robustness trials says it may slip: on the
-    // dev scenes every such grasp dropped the object in the physics check.
+    // dev scenes 3 of 17 such grasps held in the physics check (seeds 0–2).
     let fragile = grasp.robustness.is_some_and(|r| !r.force_closure_kept);
     let warned = grasp.warnings().iter().any(|w| w.contains("may slip"));
     assert_eq!(warned, fragile, "{id}: a fragile grasp warns, and only one");
-    // A weak one says so too: on the dev scenes 1 of the 12 grasps under eps 0.05 held.
+    // A weak one says so too: on the dev scenes 6 of the 21 grasps under eps 0.05 held.
     let weak = grasp.force_closure && grasp.quality < WEAK_QUALITY;
     let warned = grasp.warnings().iter().any(|w| w.contains("is weak"));
     assert_eq!(warned, weak, "{id}: a weak grasp warns, and only one");
@@ -145,31 +143,41 @@ fn judged(id: &str, views: &[View], object: &Value) -> Option<String> {
     }
 }
 
-/// Objects whose grasp holds on the true mesh, of all 30, and the failures.
+/// The seeds each object is planned with: which grasp a search finds changes with its seed
+/// and with any change to the mesh, so one seed's count moves by a few objects either way
+/// for reasons of chance alone.
+const SEEDS: [u64; 3] = [0, 1, 2];
+
+/// Grasps that hold on the true mesh, of all 30 objects × [`SEEDS`], and the failures.
 fn held(two_views: bool) -> (usize, usize, Vec<String>) {
     let index = scene_index();
     let objects = index["objects"].as_array().unwrap();
-    let failures: Vec<String> = objects
+    let runs: Vec<(&Value, u64)> = (objects.iter())
+        .flat_map(|o| SEEDS.map(|seed| (o, seed)))
+        .collect();
+    let failures: Vec<String> = runs
         .par_iter()
-        .filter_map(|o| {
+        .filter_map(|&(o, seed)| {
             let id = o["id"].as_str().unwrap();
             let views: Vec<View> = match two_views {
                 true => vec![view(id, "a"), view(id, "b")],
                 false => vec![view(id, "a")],
             };
-            judged(id, &views, o).map(|why| format!("{id}: {why}"))
+            judged(id, &views, o, seed).map(|why| format!("{id} (seed {seed}): {why}"))
         })
         .collect();
-    (objects.len() - failures.len(), objects.len(), failures)
+    (runs.len() - failures.len(), runs.len(), failures)
 }
 
-/// Grasps that hold, at least, from view a alone: a floor under what the pipeline reaches
-/// (19 of 30 measured), far under what issue 25 asks for (27 of 30). The misses
-/// are contacts on completed surface that the completion got wrong, observed contacts at the
-/// object's edges, and grasps whose closure does not survive the true normals.
-const ONE_VIEW_FLOOR: usize = 18;
-/// ... and from both views (25 of 30 measured; the issue asks for 29 of 30).
-const TWO_VIEWS_FLOOR: usize = 23;
+/// Grasps that hold, at least, from view a alone over the [`SEEDS`]: a floor under what the
+/// pipeline reaches (43 of 90 measured; seed 0 alone 15 of 30, and 19 before the mesh left
+/// the cameras' free space outside, when the three seeds gave 42), far under what issue 25
+/// asks for (27 of 30). The misses are contacts on completed surface that the completion
+/// got wrong, observed contacts at the object's edges, and grasps whose closure does not
+/// survive the true normals.
+const ONE_VIEW_FLOOR: usize = 40;
+/// ... and from both views (75 of 90 measured, 71 before; the issue asks for 29 of 30).
+const TWO_VIEWS_FLOOR: usize = 70;
 
 #[test]
 fn grasps_planned_on_the_dev_scenes_hold_on_the_true_objects() {

@@ -13,6 +13,7 @@ use super::table_footprint::table_footprint;
 use super::table_frame::TableFrame;
 use super::{Completion, CompletionError, CompletionKind, CompletionOptions, ObservedView};
 use crate::geometry::{Plane, Point, PointCloud, Real, Vector, bounding_box, kd_tree};
+use crate::reconstruct::FreeSpace;
 
 /// Completes the object the views show on `support` (its normal toward the object).
 ///
@@ -187,6 +188,9 @@ pub fn complete(
         found: 0,
         needed: options.min_points,
     })?;
+    let free_space = (!all_images.is_empty()).then(|| {
+        FreeSpace::new(move |p| (all_images.iter()).any(|image| image.sees_through(p, free_margin)))
+    });
     Ok(Completion {
         cloud,
         observed: is_observed,
@@ -194,6 +198,7 @@ pub fn complete(
         mirror: mirror.map(|m| m.plane),
         noise,
         spacing,
+        free_space,
     })
 }
 

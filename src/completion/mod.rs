@@ -24,6 +24,7 @@ pub use options::CompletionOptions;
 pub use point_noise::{PointNoise, point_noise};
 
 use crate::geometry::{Plane, Point, PointCloud, Real};
+use crate::reconstruct::FreeSpace;
 
 /// One depth view of the scene, in the cloud's frame.
 #[derive(Debug, Clone, Copy)]
@@ -72,4 +73,7 @@ pub struct Completion {
     /// are laid at about this spacing, and `spacing + 2 noise` is a fair tolerance for
     /// [`observed_fraction`].
     pub spacing: Real,
+    /// The space the views with a viewpoint saw empty (through it by more than the free
+    /// margin), for the mesh to leave outside; none without a viewpoint.
+    pub free_space: Option<FreeSpace>,
 }

@@ -10,6 +10,7 @@ use crate::cloud::{
     decimation_radius, denoise, interpolate, is_coarsely_quantized, is_noisy, long_face_vertices,
     outward_normals, random_reduction, smooth, smooth_at_spacing, thin_wall_fraction,
 };
+use crate::completion::Completion;
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
 use crate::geometry::{
     MassProperties, NormalHullOptions, Point, PointCloud, Real, TriMesh, Vector, convex_hull,
@@ -65,13 +66,15 @@ impl Default for AnalyzeOptions {
 }
 
 impl AnalyzeOptions {
-    /// These options for a scene's completed cloud: its mesh spans what no camera saw, and
-    /// the scene's observed fraction says how much, so its unsupported faces are reported,
-    /// not refused; its normals are no measure of thin walls.
-    pub fn for_completion(&self) -> Self {
+    /// These options for the cloud of `completion`, a scene's: its mesh spans what no camera
+    /// saw, and the scene's observed fraction says how much, so its unsupported faces are
+    /// reported, not refused; its normals are no measure of thin walls; and what the cameras
+    /// saw empty stays outside it.
+    pub fn for_completion(&self, completion: &Completion) -> Self {
         let mut options = self.clone();
         options.reconstruct.max_unsupported_area = 1.0;
         options.reconstruct.thin_solids = false;
+        options.reconstruct.free_space = completion.free_space.clone();
         options
     }
 }

@@ -106,7 +106,11 @@ fn analyze_scene(
     let defaults = CompletionOptions::default();
     let completed = timings.time("complete", || complete(scene, views, &defaults));
     let mut completed = completed.map_err(too_few)?;
-    let analysed = analyze_shape(&completed.cloud, &options.for_completion(), cancel);
+    let analysed = analyze_shape(
+        &completed.cloud,
+        &options.for_completion(&completed),
+        cancel,
+    );
     let (mut analysis, whole_shadow) = match analysed {
         // The mesh of a shadow volume cut at its back plane can leave out too many of its
         // completed points (docs/method.md, "Shadow volume"): then the whole shadow, down
@@ -121,7 +125,11 @@ fn analyze_scene(
             completed = timings
                 .time("complete", || complete(scene, views, &whole))
                 .map_err(too_few)?;
-            let analysis = analyze_shape(&completed.cloud, &options.for_completion(), cancel)?;
+            let analysis = analyze_shape(
+                &completed.cloud,
+                &options.for_completion(&completed),
+                cancel,
+            )?;
             (analysis, true)
         }
         analysed => (analysed?, false),

@@ -60,9 +60,14 @@ impl Ord for Entry {
     }
 }
 
+/// Evidence that a tetrahedron a camera saw through is outside ([`super::free_space`]): above
+/// every guide's vote and every ball's, below the shield's certainty, so that the manifold
+/// step may still fill such a tetrahedron that ends up enclosed.
+pub const FREE_SPACE_EVIDENCE: Real = 1e6;
+
 /// Labels every tetrahedron of `delaunay`; vertices at and above `n_samples` are the shield's
 /// and the enclosing tetrahedron's. `normals` guide the labels with the `weight` of their
-/// votes.
+/// votes; the tetrahedra `free` marks are outside by [`FREE_SPACE_EVIDENCE`].
 pub fn label(
     delaunay: &Delaunay3,
     balls: &[Ball],
@@ -70,6 +75,7 @@ pub fn label(
     n_samples: usize,
     normals: Option<&[Vector]>,
     weight: Real,
+    free: Option<&[bool]>,
 ) -> Vec<Label> {
     let n = delaunay.tets.len();
     // Evidence for each side, the strongest single piece (as in the Power Crust).
@@ -114,6 +120,14 @@ pub fn label(
                 tet: t as u32,
             });
         }
+    }
+
+    for t in (free.unwrap_or_default().iter().enumerate()).filter_map(|(t, &f)| f.then_some(t)) {
+        outside[t] = FREE_SPACE_EVIDENCE;
+        heap.push(Entry {
+            priority: FREE_SPACE_EVIDENCE,
+            tet: t as u32,
+        });
     }
 
     // Which samples have tetrahedron t as a pole, for the pole-pair rule.

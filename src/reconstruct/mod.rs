@@ -8,7 +8,8 @@
 //! 2. `circumspheres.rs`: the Voronoi vertices (circumcentres) and their balls;
 //! 3. `poles.rs`: each sample's two poles, the farthest Voronoi vertices on either side;
 //! 4. `labelling.rs`: inside/outside labels grown greedily from the shield, by how deeply the
-//!    balls of neighbouring tetrahedra intersect (and by the normals, when the cloud has them);
+//!    balls of neighbouring tetrahedra intersect (and by the normals, when the cloud has them,
+//!    and the space the cameras saw empty, `free_space.rs`, when it is a scene's completion);
 //! 5. `manifold.rs`: relabelling until the inside is one solid whose boundary is a 2-manifold;
 //! 6. `boundary.rs`: the faces between inside and outside, oriented outward;
 //! 7. [`confidence`]: the fraction of points the mesh represents;
@@ -26,6 +27,7 @@ mod boundary;
 mod circumspheres;
 mod confidence;
 mod creases;
+mod free_space;
 mod labelling;
 mod manifold;
 mod poles;
@@ -39,6 +41,7 @@ use std::time::Instant;
 use crate::geometry::{Delaunay3, DelaunayError, Point, PointCloud, TriMesh, Vector};
 
 pub use confidence::confidence;
+pub use free_space::FreeSpace;
 pub use supported_area::{SUPPORT_REACH, supported_area};
 pub use unbias::{UnbiasOptions, unbias};
 
@@ -77,6 +80,9 @@ pub struct ReconstructOptions {
     /// cloud's rough mesh sets false: it is interpolated along normals that a crease's
     /// vertices do not have.
     pub creases: bool,
+    /// Space the cameras saw empty, when the cloud is a scene's completion: the tetrahedra
+    /// there are outside ([`FreeSpace`]). Default none.
+    pub free_space: Option<FreeSpace>,
 }
 
 /// [`ReconstructOptions::guide_weight`] for the normals of a noisy cloud, whose tetrahedra
@@ -96,6 +102,7 @@ impl Default for ReconstructOptions {
             max_unsupported_area: 0.15,
             thin_solids: true,
             creases: true,
+            free_space: None,
         }
     }
 }
@@ -259,6 +266,8 @@ impl Tetrahedralization {
         let started = Instant::now();
         let (delaunay, n_samples) = (&self.delaunay, self.n_samples);
         let is_sample = |v: u32| (v as usize) < n_samples;
+        let free = (options.free_space.as_ref())
+            .map(|free| free_space::free_tetrahedra(delaunay, n_samples, free));
         let mut labels = labelling::label(
             delaunay,
             &self.spheres,
@@ -266,6 +275,7 @@ impl Tetrahedralization {
             n_samples,
             guide,
             options.guide_weight,
+            free.as_deref(),
         );
         manifold::make_manifold(delaunay, &mut labels, is_sample);
         let (mut mesh, mut vertex_source) = boundary::boundary_mesh(delaunay, &labels);
