@@ -15,7 +15,7 @@ use rand::seq::SliceRandom;
 use rand_chacha::ChaCha8Rng;
 use robust::{Coord3D, insphere, orient3d};
 
-use super::{Point, Real};
+use super::{Point, Real, Vector};
 
 mod removal;
 
@@ -92,6 +92,12 @@ impl Delaunay3 {
     /// The corners of tetrahedron `t`.
     pub fn corners(&self, t: usize) -> [Point; 4] {
         self.tets[t].vertices.map(|v| self.points[v as usize])
+    }
+
+    /// The centroid of tetrahedron `t`.
+    pub fn centroid(&self, t: usize) -> Point {
+        let corners = self.corners(t);
+        Point::from(corners.iter().fold(Vector::zeros(), |s, p| s + p.coords) / 4.0)
     }
 }
 

@@ -39,8 +39,8 @@ impl Default for WorkspaceOptions {
     }
 }
 
-/// The measured points of the object, how near a contact must be to one to be observed, and
-/// the viewpoints they were measured from.
+/// The measured points of the object, how near a contact must be to one to be supported,
+/// and the viewpoints they were measured from.
 #[derive(Debug)]
 struct Observed {
     tree: ImmutableKdTree<f64, 3>,

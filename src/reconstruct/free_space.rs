@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use rayon::prelude::*;
 
-use crate::geometry::{Delaunay3, Point, Vector};
+use crate::geometry::{Delaunay3, Point};
 
 /// Whether a point lies in space some view saw empty (through it, farther than a margin).
 #[derive(Clone)]
@@ -49,10 +49,7 @@ pub fn free_tetrahedra(delaunay: &Delaunay3, n_samples: usize, free: &FreeSpace)
             if tet.vertices.iter().any(|&v| v as usize >= n_samples) {
                 return false;
             }
-            let corners = delaunay.corners(t);
-            let centroid =
-                Point::from(corners.iter().fold(Vector::zeros(), |s, p| s + p.coords) / 4.0);
-            free.contains(&centroid)
+            free.contains(&delaunay.centroid(t))
         })
         .collect()
 }

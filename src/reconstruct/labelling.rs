@@ -91,8 +91,7 @@ pub fn label(
                 continue;
             }
             let corners = delaunay.corners(t);
-            let centroid =
-                Point::from(corners.iter().fold(Vector::zeros(), |s, p| s + p.coords) / 4.0);
+            let centroid = delaunay.centroid(t);
             let vote: Real = tet
                 .vertices
                 .iter()
