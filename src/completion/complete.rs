@@ -112,11 +112,12 @@ pub fn complete(
     };
     let mut mirror =
         mirror_plane(&observed, &tree, &search).filter(|m| m.overlap >= options.min_overlap);
-    let seen_free = |q: &Point| {
-        all_images
-            .iter()
-            .any(|image| image.sees_through(q, free_margin))
-    };
+    // What the views saw empty: checked here, and left outside the mesh.
+    let free_space = FreeSpace::new({
+        let images = all_images.clone();
+        move |q| (images.iter()).any(|image| image.sees_through(q, free_margin))
+    });
+    let seen_free = |q: &Point| free_space.contains(q);
     // The overlap puts the plane near a round object's rim: it is moved to the centres of the
     // round sections, when the views' free space allows.
     if let Some(m) = mirror.as_mut() {
@@ -188,9 +189,7 @@ pub fn complete(
         found: 0,
         needed: options.min_points,
     })?;
-    let free_space = (!all_images.is_empty()).then(|| {
-        FreeSpace::new(move |p| (all_images.iter()).any(|image| image.sees_through(p, free_margin)))
-    });
+    let free_space = (!all_images.is_empty()).then_some(free_space);
     Ok(Completion {
         cloud,
         observed: is_observed,

@@ -1,7 +1,8 @@
 //! Space a camera saw empty, as evidence for the labelling (docs/method.md, section
 //! "Completion of the unseen side", *Free space*): a tetrahedron whose centroid a view saw
-//! through is outside, whatever its balls say. The crust alone closes what its balls cannot tell apart from the object: a mug's
-//! opening, the table between a horn's arms, the holes of a shape sorter.
+//! through is outside, whatever its balls say. The crust alone closes what its balls cannot
+//! tell apart from the object: the table between a horn's arms, a carrier's windows, the
+//! holes of a shape sorter.
 
 use std::fmt;
 use std::sync::Arc;
