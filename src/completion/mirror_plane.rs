@@ -169,7 +169,8 @@ fn best(
 
 /// Mirrors `scored` in the plane at (`angle`, `offset`) and counts the images in seen free
 /// space, and of the others those that land on observed points (after moving more than twice
-/// the overlap radius: a point on the plane is no evidence).
+/// the overlap radius: a point on the plane is no evidence). `None` as soon as more images
+/// lie in free space than the plane may have (`search.max_violation`): it cannot qualify.
 fn score(
     angle: Real,
     offset: Real,
@@ -181,6 +182,8 @@ fn score(
     let plane = Plane::through(&(search.frame.origin + normal * offset), &normal)?;
     let (mut overlap, mut violation) = (0usize, 0usize);
     let radius2 = search.overlap_radius * search.overlap_radius;
+    let n = scored.len().max(1) as Real;
+    let most_violating = search.max_violation * n;
     for p in scored {
         let moved = 2.0 * plane.signed_distance(p).abs();
         let q = plane.reflect(p);
@@ -190,6 +193,9 @@ fn score(
             .any(|image| image.sees_through(&q, search.free_margin))
         {
             violation += 1;
+            if violation as Real > most_violating {
+                return None;
+            }
             continue;
         }
         let nearest = tree
@@ -200,7 +206,6 @@ fn score(
             overlap += 1;
         }
     }
-    let n = scored.len().max(1) as Real;
     Some(MirrorPlane {
         plane,
         overlap: overlap as Real / n,
