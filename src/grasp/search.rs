@@ -312,13 +312,12 @@ pub fn plan_grasp_in(
             .collect();
         sort_best_first(&mut order, &samples);
         // In a scene, grasps on measured surface first: fewest contacts on completed surface,
-        // then the best eps (a stable sort keeps the eps order within each count).
+        // then the least reach of the completion to place them, then the best eps (a stable
+        // sort keeps the eps order within each).
         let mut preferred = order.clone();
         if !workspace.is_free() {
             preferred.sort_by_key(|&i| {
-                samples[i]
-                    .contacts
-                    .map_or(3, |c| workspace.unsupported(c.as_slice()))
+                (samples[i].contacts).map_or((3, 0), |c| workspace.reliance(c.as_slice()))
             });
         }
         for &i in &preferred {
@@ -401,11 +400,9 @@ pub fn plan_grasp_in(
             .collect();
         sort_best_first(&mut others, &samples);
         if !workspace.is_free() {
-            // In a scene, the samples on measured surface first (a stable sort).
+            // In a scene, the samples relying least on the completion first (a stable sort).
             others.sort_by_key(|&i| {
-                samples[i]
-                    .contacts
-                    .map_or(3, |c| workspace.unsupported(c.as_slice()))
+                (samples[i].contacts).map_or((3, 0), |c| workspace.reliance(c.as_slice()))
             });
         }
         // In a scene, also the best samples with one contact more on completed surface than
@@ -437,22 +434,22 @@ pub fn plan_grasp_in(
         let mut polished = polish(&candidates, &part_rays, &surfaces, &quality_of, options);
         if !workspace.is_free() {
             // In a scene, grasps whose closure survives the perturbations first, then those
-            // that are not weak, then those on measured surface (a stable sort keeps the
-            // ranking), and none that refinement moved onto more completed surface than
-            // allowed.
+            // that are not weak, then those relying least on the completion (a stable sort
+            // keeps the ranking), and none that refinement moved onto more completed surface
+            // than allowed.
             polished.sort_by_key(|p| {
                 (
                     !p.robustness.force_closure_kept,
                     p.quality.eps < WEAK_QUALITY,
-                    workspace.unsupported(&p.contacts),
+                    workspace.reliance(&p.contacts),
                 )
             });
             polished.retain(|p| workspace.unsupported(&p.contacts) <= ceiling);
         }
         // Each candidate in rank order: the end of its climb if the hand takes it, else the
         // latest earlier state the hand takes. The first end taken stops the walk; the best
-        // state taken (closure kept under the perturbations, then not weak, then fewest
-        // contacts on completed surface, then eps) is the answer.
+        // state taken (closure kept under the perturbations, then not weak, then the least
+        // reliance on the completion, then eps) is the answer.
         let mut best = None;
         for p in polished {
             let reached = p
@@ -477,7 +474,7 @@ pub fn plan_grasp_in(
             let rank = (
                 kept,
                 quality.eps >= WEAK_QUALITY,
-                std::cmp::Reverse(workspace.unsupported(fingers.as_slice())),
+                std::cmp::Reverse(workspace.reliance(fingers.as_slice())),
                 quality.eps,
             );
             if best.as_ref().is_none_or(|(r, _)| rank > *r) {

@@ -49,12 +49,17 @@ struct Observed {
 }
 
 impl Observed {
-    /// Whether a measured point lies within the tolerance of `p`.
-    fn near(&self, p: &Point) -> bool {
+    /// The distance from `p` to the nearest measured point.
+    fn distance(&self, p: &Point) -> Real {
         let nearest = (self.tree.query(&[p.x, p.y, p.z]))
             .nearest_one::<SquaredEuclidean<f64>>()
             .execute();
-        nearest.distance.sqrt() <= self.tolerance
+        nearest.distance.sqrt()
+    }
+
+    /// Whether a measured point lies within the tolerance of `p`.
+    fn near(&self, p: &Point) -> bool {
+        self.distance(p) <= self.tolerance
     }
 }
 
@@ -134,6 +139,32 @@ impl Workspace {
     /// and table-safe grasps").
     pub fn unsupported(&self, contacts: &[Contact]) -> usize {
         self.supported(contacts).iter().filter(|s| !**s).count()
+    }
+
+    /// How much a grasp relies on the completion: its contacts on completed surface
+    /// ([`Self::unsupported`]), then how far the completion reaches to place them
+    /// ([`Self::reach`]). The search prefers the least.
+    pub fn reliance(&self, contacts: &[Contact]) -> (usize, usize) {
+        (self.unsupported(contacts), self.reach(contacts))
+    }
+
+    /// How far the completion reaches to place the contacts: 0 when every contact is
+    /// supported, else 1 + how far beyond the tolerance the farthest one lies from the measured
+    /// points, in whole tolerances. The farther a contact lies from what was measured, the
+    /// likelier the completion misplaced it (docs/method.md, "Scenes: support plane, clusters
+    /// and table-safe grasps").
+    pub fn reach(&self, contacts: &[Contact]) -> usize {
+        let Some(observed) = &self.observed else {
+            return 0;
+        };
+        let beyond = |c: &Contact| {
+            let distance = observed.distance(&c.position);
+            match distance <= observed.tolerance {
+                true => 0,
+                false => 1 + ((distance - observed.tolerance) / observed.tolerance) as usize,
+            }
+        };
+        contacts.iter().map(beyond).max().unwrap_or(0)
     }
 
     /// Whether each contact lies on observed surface (all true without measured points):
@@ -353,6 +384,17 @@ mod tests {
         );
         assert_eq!(workspace.observed(&contacts_at(0.05)), [true, false, false]);
         assert_eq!(workspace.unsupported(&contacts_at(0.05)), 2);
+    }
+
+    #[test]
+    fn the_reach_counts_tolerances_beyond_the_first_to_the_farthest_contact() {
+        let measured = [Point::origin()];
+        let workspace = Workspace::new(None, Vec::new(), &measured, 0.002, Default::default());
+        let at = |x: Real| Contact::new(Point::new(x, 0.0, 0.0), Vector::x());
+        assert_eq!(workspace.reliance(&[at(0.0015), at(-0.001)]), (0, 0));
+        assert_eq!(workspace.reliance(&[at(0.0015), at(0.0025)]), (1, 1));
+        assert_eq!(workspace.reliance(&[at(0.0045), at(0.0075)]), (2, 3));
+        assert_eq!(Workspace::default().reliance(&[at(0.0075)]), (0, 0));
     }
 
     #[test]
