@@ -316,7 +316,7 @@ pub fn plan_grasp_in(
         // sort keeps the eps order within each).
         let mut preferred = order.clone();
         if !workspace.is_free() {
-            preferred.sort_by_key(|&i| {
+            preferred.sort_by_cached_key(|&i| {
                 (samples[i].contacts).map_or((3, 0), |c| workspace.reliance(c.as_slice()))
             });
         }
@@ -401,7 +401,7 @@ pub fn plan_grasp_in(
         sort_best_first(&mut others, &samples);
         if !workspace.is_free() {
             // In a scene, the samples relying least on the completion first (a stable sort).
-            others.sort_by_key(|&i| {
+            others.sort_by_cached_key(|&i| {
                 (samples[i].contacts).map_or((3, 0), |c| workspace.reliance(c.as_slice()))
             });
         }
@@ -437,7 +437,7 @@ pub fn plan_grasp_in(
             // that are not weak, then those relying least on the completion (a stable sort
             // keeps the ranking), and none that refinement moved onto more completed surface
             // than allowed.
-            polished.sort_by_key(|p| {
+            polished.sort_by_cached_key(|p| {
                 (
                     !p.robustness.force_closure_kept,
                     p.quality.eps < WEAK_QUALITY,

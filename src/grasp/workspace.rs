@@ -142,29 +142,25 @@ impl Workspace {
     }
 
     /// How much a grasp relies on the completion: its contacts on completed surface
-    /// ([`Self::unsupported`]), then how far the completion reaches to place them
-    /// ([`Self::reach`]). The search prefers the least.
+    /// ([`Self::unsupported`]), then how far the completion reaches to place them. The reach
+    /// is 0 when every contact is supported, else 1 + how far beyond the tolerance the
+    /// farthest one lies from the measured points, in whole tolerances: the farther a contact
+    /// lies from what was measured, the likelier the completion misplaced it
+    /// (docs/method.md, "Scenes: support plane, clusters and table-safe grasps"). The search
+    /// prefers the least.
     pub fn reliance(&self, contacts: &[Contact]) -> (usize, usize) {
-        (self.unsupported(contacts), self.reach(contacts))
-    }
-
-    /// How far the completion reaches to place the contacts: 0 when every contact is
-    /// supported, else 1 + how far beyond the tolerance the farthest one lies from the measured
-    /// points, in whole tolerances. The farther a contact lies from what was measured, the
-    /// likelier the completion misplaced it (docs/method.md, "Scenes: support plane, clusters
-    /// and table-safe grasps").
-    pub fn reach(&self, contacts: &[Contact]) -> usize {
         let Some(observed) = &self.observed else {
-            return 0;
+            return (0, 0);
         };
-        let beyond = |c: &Contact| {
-            let distance = observed.distance(&c.position);
-            match distance <= observed.tolerance {
-                true => 0,
-                false => 1 + ((distance - observed.tolerance) / observed.tolerance) as usize,
-            }
-        };
-        contacts.iter().map(beyond).max().unwrap_or(0)
+        let beyond = (contacts.iter())
+            .map(|c| observed.distance(&c.position) - observed.tolerance)
+            .filter(|&beyond| beyond > 0.0);
+        beyond.fold((0, 0), |(count, reach), beyond| {
+            (
+                count + 1,
+                reach.max(1 + (beyond / observed.tolerance) as usize),
+            )
+        })
     }
 
     /// Whether each contact lies on observed surface (all true without measured points):
