@@ -1,13 +1,16 @@
 //! The completion of the dev scenes' objects (issue 25): each object's returns isolated with
 //! the truth as a test fixture (within 5 mm of the true mesh and 2 mm above the table),
 //! completed from one view and from two, meshed and measured by the existing pipeline, and
-//! the volume held to the truth of `tests/data/scenes/index.json`.
+//! the volume held to the truth of `tests/data/scenes/index.json`. Then the same through
+//! the whole pipeline, the scene's own segmentation included.
 
 mod common;
 
 use graspd::completion::{CompletionKind, CompletionOptions, ObservedView, complete};
 use graspd::geometry::{Plane, Point, SurfaceRays, TriMesh, Vector};
-use graspd::planner::{AnalyzeOptions, Cancel, analyze_shape};
+use graspd::io::read_views_file;
+use graspd::planner::{AnalyzeOptions, Cancel, analyze_shape, analyze_views};
+use graspd::scene::{SceneInput, SceneOptions};
 use rayon::prelude::*;
 use serde_json::Value;
 
@@ -165,5 +168,68 @@ fn every_dev_object_is_completed_to_its_volume_from_one_view_and_from_two() {
     assert!(
         median_two <= 0.04 && worst_two <= 0.10,
         "two views off the bounds"
+    );
+}
+
+/// The volume's signed relative error of the object of `id`'s views `names`, analysed as a
+/// robot sends them: the scene's plane, clusters and target found by graspd; an analysis
+/// that fails counts as an infinite error.
+fn pipeline_error(id: &str, names: &[&str], truth: f64) -> f64 {
+    let dir = common::data_dir().join("scenes").join(id);
+    let views: Vec<_> = (names.iter())
+        .flat_map(|n| read_views_file(dir.join(format!("view_{n}.ply")), None).expect("a view"))
+        .collect();
+    let input = SceneInput {
+        views: &views,
+        plane: None,
+        target: None,
+    };
+    let options = (AnalyzeOptions::default(), SceneOptions::default());
+    match analyze_views(&input, &options.0, &options.1, &Cancel::new()) {
+        Ok(analyzed) => analyzed.analysis.object.volume / truth - 1.0,
+        Err(_) => f64::INFINITY,
+    }
+}
+
+/// Through the whole pipeline the volumes are worse than with the fixture's isolation: the
+/// segmentation drops the object's lowest returns with the table's band (3–4 mm on the dev
+/// views, against the fixture's 2 mm), and with them the low points that outline the
+/// footprint; and a grazing lower side (a torus's, a duck's) splits off or goes unseen. A
+/// regression guard at the level measured (25 Dec: medians 17.6 % from one view and 9.4 %
+/// from two).
+#[test]
+fn dev_objects_analysed_as_scenes_keep_their_volume_as_well_as_measured() {
+    let index = scenes_index();
+    let objects = index["objects"].as_array().expect("objects");
+    let rows: Vec<(String, f64, f64)> = objects
+        .par_iter()
+        .map(|record| {
+            let id = record["id"].as_str().expect("id");
+            let truth = record["volume"].as_f64().expect("volume");
+            let one = pipeline_error(id, &["a"], truth);
+            let two = pipeline_error(id, &["a", "b"], truth);
+            (id.to_string(), one, two)
+        })
+        .collect();
+    println!("object               one view  two views (the whole pipeline)");
+    for (id, one, two) in &rows {
+        println!("{id:20} {:+7.1} %  {:+7.1} %", 100.0 * one, 100.0 * two);
+    }
+    let median_one = common::median(rows.iter().map(|r| r.1.abs()).collect());
+    let median_two = common::median(rows.iter().map(|r| r.2.abs()).collect());
+    println!(
+        "medians: one view {:.1} %, two views {:.1} %",
+        100.0 * median_one,
+        100.0 * median_two
+    );
+    assert!(
+        median_one <= 0.19,
+        "one view: median {:.1} %",
+        100.0 * median_one
+    );
+    assert!(
+        median_two <= 0.10,
+        "two views: median {:.1} %",
+        100.0 * median_two
     );
 }
