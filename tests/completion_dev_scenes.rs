@@ -136,14 +136,15 @@ fn measured() -> (f64, f64, f64, f64) {
     (median_one, worst_one, median_two, worst_two)
 }
 
-/// A regression guard at the level measured (medians 15.7 % and 5.9 %, the worst two-view
-/// error 41.9 %; before the mesh left the cameras' free space outside, 19.0 % and 5.6 %, the
-/// worst +374 %): the bounds below are not met yet.
+/// A regression guard at the level measured (medians 11.9 % and 5.9 %, the worst two-view
+/// error 41.9 %; 15.7 % from one view before its mirror plane's offset was fitted, and 19.0 %
+/// and 5.6 %, the worst +374 %, before the mesh left the cameras' free space outside): the
+/// issue's bounds below are not met yet.
 #[test]
 fn dev_objects_are_completed_to_their_volume_as_well_as_measured() {
     let (median_one, _, median_two, worst_two) = measured();
     assert!(
-        median_one <= 0.18,
+        median_one <= 0.13,
         "one view: median {:.1} %",
         100.0 * median_one
     );
@@ -195,7 +196,7 @@ fn pipeline_error(id: &str, names: &[&str], truth: f64) -> f64 {
 /// segmentation drops the object's lowest returns with the table's band (3–4 mm on the dev
 /// views, against the fixture's 2 mm), and with them the low points that outline the
 /// footprint; and a grazing lower side (a torus's, a duck's) splits off or goes unseen. A
-/// regression guard at the level measured (25 Dec: medians 17.6 % from one view and 9.4 %
+/// regression guard at the level measured (25 Dec: medians 17.4 % from one view and 9.4 %
 /// from two).
 #[test]
 fn dev_objects_analysed_as_scenes_keep_their_volume_as_well_as_measured() {

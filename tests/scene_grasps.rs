@@ -170,12 +170,13 @@ fn held(two_views: bool) -> (usize, usize, Vec<String>) {
 }
 
 /// Grasps that hold, at least, from view a alone over the [`SEEDS`]: a floor under what the
-/// pipeline reaches (46 of 90 measured, 43 before the search weighed how far the completion
-/// reaches to place a contact, 42 before the mesh left the cameras' free space outside), far
-/// under what issue 25 asks for (27 of 30). The misses are contacts on completed surface that the completion
+/// pipeline reaches (48 of 90 measured; 46 before one view's mirror plane had its offset
+/// fitted, 43 before the search weighed how far the completion reaches to place a contact,
+/// 42 before the mesh left the cameras' free space outside), far under what issue 25 asks
+/// for (27 of 30). The misses are contacts on completed surface that the completion
 /// got wrong, observed contacts at the object's edges, and grasps whose closure does not
 /// survive the true normals.
-const ONE_VIEW_FLOOR: usize = 43;
+const ONE_VIEW_FLOOR: usize = 45;
 /// ... and from both views (75 of 90 measured, 71 before; the issue asks for 29 of 30).
 const TWO_VIEWS_FLOOR: usize = 70;
 

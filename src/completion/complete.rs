@@ -97,6 +97,7 @@ pub fn complete(
         let l = frame.local(&c);
         [l[0], l[1]]
     });
+    let contributing = per_view.iter().filter(|o| !o.is_empty()).count();
     let search = MirrorSearch {
         frame: &frame,
         images: &all_images,
@@ -109,6 +110,7 @@ pub fn complete(
         offsets: options.offsets,
         score_points: options.score_points,
         max_violation: options.max_violation,
+        fit_offset: contributing == 1,
     };
     let mut mirror =
         mirror_plane(&observed, &tree, &search).filter(|m| m.overlap >= options.min_overlap);
@@ -141,7 +143,6 @@ pub fn complete(
             .execute();
         nearest.distance > keep * keep
     };
-    let contributing = per_view.iter().filter(|o| !o.is_empty()).count();
     let (completed, kind): (Vec<Point>, CompletionKind) = if let Some(mirror) = &mirror {
         let mirrored = (observed.iter())
             .map(|p| mirror.plane.reflect(p))

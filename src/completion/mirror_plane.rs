@@ -28,7 +28,16 @@ pub struct MirrorSearch<'a> {
     pub offsets: usize,
     pub score_points: usize,
     pub max_violation: Real,
+    /// Whether the best plane's offset is then fitted to where the mirrored points land
+    /// ([`fitted_offset`]): only for the points of one view, since two views' points of one
+    /// surface lie up to their noise apart, and the landing distances would measure that as
+    /// much as the plane.
+    pub fit_offset: bool,
 }
+
+/// The offset fit tries the offsets within a quarter of an offset step either side of the
+/// refined plane's, in this many steps each way.
+const FIT_STEPS: i64 = 8;
 
 /// A scored mirror plane.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,8 +56,9 @@ pub struct MirrorPlane {
 /// points land on observed ones (at least `min_overlap`; ties: the smaller violation),
 /// searched over angles around the direction from the first viewer and the principal axes of
 /// the points' projection on the table that face it within 45° (both axes without a viewer),
-/// and offsets across the points' extent, then refined around the best; `None` when no
-/// hypothesis qualifies or the points are too few.
+/// and offsets across the points' extent, then refined around the best, and its offset
+/// fitted when `search.fit_offset`; `None` when no hypothesis qualifies or the points are too
+/// few.
 pub fn mirror_plane(
     points: &[Point],
     tree: &ImmutableKdTree<f64, 3>,
@@ -121,7 +131,54 @@ pub fn mirror_plane(
             })
         })
         .collect();
-    best(&refined, &scored, tree, search).or(Some(coarse))
+    let refined = best(&refined, &scored, tree, search).unwrap_or(coarse);
+    if !search.fit_offset {
+        return Some(refined);
+    }
+    Some(fitted_offset(&refined, offset_step, &scored, tree, search).unwrap_or(refined))
+}
+
+/// The qualifying plane at `refined`'s angle and an offset within a quarter of `offset_step`
+/// of its own on which the mirrored points land nearest observed ones: the least mean of
+/// min(d², r²) over the points that move more than 2 r, d the distance from a point's image
+/// to the nearest observed point and r the overlap radius. The count of images within r
+/// changes little as a plane slides along a curved surface; the distances do.
+fn fitted_offset(
+    refined: &MirrorPlane,
+    offset_step: Real,
+    scored: &[Point],
+    tree: &ImmutableKdTree<f64, 3>,
+    search: &MirrorSearch,
+) -> Option<MirrorPlane> {
+    let step = offset_step / (4 * FIT_STEPS) as Real;
+    let landing = |plane: &Plane| {
+        let r2 = search.overlap_radius * search.overlap_radius;
+        let moved =
+            (scored.iter()).filter(|p| plane.signed_distance(p).abs() > search.overlap_radius);
+        let (sum, count) = moved.fold((0.0, 0usize), |(sum, count), p| {
+            let q = plane.reflect(p);
+            let nearest = (tree.query(&[q.x, q.y, q.z]))
+                .nearest_one::<SquaredEuclidean<f64>>()
+                .execute();
+            (sum + nearest.distance.min(r2), count + 1)
+        });
+        (count > 0).then(|| sum / count as Real)
+    };
+    (-FIT_STEPS..=FIT_STEPS)
+        .into_par_iter()
+        .filter_map(|j| {
+            score(
+                refined.angle,
+                refined.offset + j as Real * step,
+                scored,
+                tree,
+                search,
+            )
+        })
+        .filter(|m| m.violation <= search.max_violation && m.overlap >= search.min_overlap)
+        .filter_map(|m| Some((landing(&m.plane)?, m)))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, m)| m)
 }
 
 /// `angle`, or its opposite, so that the direction points away from the viewer.

@@ -19,7 +19,7 @@ use crate::geometry::Real;
 /// eps_L1 below which a grasp is weak: eps is the wrench the grasp resists per unit of total
 /// finger force, so below 0.05 the fingers must press with more than 20 times the object's
 /// weight in all to hold it against gravity in every direction (docs/method.md,
-/// *Robustness*). In the physics check of the dev scenes, 6 of 21 such answers held (seeds
+/// *Robustness*). In the physics check of the dev scenes, 4 of 20 such answers held (seeds
 /// 0–2, one view and two).
 pub const WEAK_QUALITY: Real = 0.05;
 
