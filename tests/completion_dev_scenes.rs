@@ -185,8 +185,13 @@ fn pipeline_error(id: &str, names: &[&str], truth: f64) -> f64 {
         plane: None,
         target: None,
     };
-    let options = (AnalyzeOptions::default(), SceneOptions::default());
-    match analyze_views(&input, &options.0, &options.1, &Cancel::new()) {
+    let analyzed = analyze_views(
+        &input,
+        &AnalyzeOptions::default(),
+        &SceneOptions::default(),
+        &Cancel::new(),
+    );
+    match analyzed {
         Ok(analyzed) => analyzed.analysis.object.volume / truth - 1.0,
         Err(_) => f64::INFINITY,
     }

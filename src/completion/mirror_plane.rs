@@ -47,6 +47,10 @@ pub struct MirrorPlane {
     pub overlap: Real,
     /// Fraction of the scored points whose mirror image lies where a view saw free space.
     pub violation: Real,
+    /// Over the scored points that move more than twice the overlap radius r and not into
+    /// free space, the mean of min(d², r²), d the distance from a point's image to the
+    /// nearest observed point (infinite when there are none): how near the images land.
+    landing: Real,
     /// Angle of the plane's normal from the frame's `u`, radians, and its offset along it.
     angle: Real,
     offset: Real,
@@ -139,10 +143,9 @@ pub fn mirror_plane(
 }
 
 /// The qualifying plane at `refined`'s angle and an offset within a quarter of `offset_step`
-/// of its own on which the mirrored points land nearest observed ones: the least mean of
-/// min(d², r²) over the points that move more than 2 r, d the distance from a point's image
-/// to the nearest observed point and r the overlap radius. The count of images within r
-/// changes little as a plane slides along a curved surface; the distances do.
+/// of its own on which the mirrored points land nearest observed ones (the least
+/// [`MirrorPlane::landing`]). The count of images within the overlap radius changes little as
+/// a plane slides along a curved surface; the distances do.
 fn fitted_offset(
     refined: &MirrorPlane,
     offset_step: Real,
@@ -151,19 +154,6 @@ fn fitted_offset(
     search: &MirrorSearch,
 ) -> Option<MirrorPlane> {
     let step = offset_step / (4 * FIT_STEPS) as Real;
-    let landing = |plane: &Plane| {
-        let r2 = search.overlap_radius * search.overlap_radius;
-        let moved =
-            (scored.iter()).filter(|p| plane.signed_distance(p).abs() > search.overlap_radius);
-        let (sum, count) = moved.fold((0.0, 0usize), |(sum, count), p| {
-            let q = plane.reflect(p);
-            let nearest = (tree.query(&[q.x, q.y, q.z]))
-                .nearest_one::<SquaredEuclidean<f64>>()
-                .execute();
-            (sum + nearest.distance.min(r2), count + 1)
-        });
-        (count > 0).then(|| sum / count as Real)
-    };
     (-FIT_STEPS..=FIT_STEPS)
         .into_par_iter()
         .filter_map(|j| {
@@ -176,9 +166,8 @@ fn fitted_offset(
             )
         })
         .filter(|m| m.violation <= search.max_violation && m.overlap >= search.min_overlap)
-        .filter_map(|m| Some((landing(&m.plane)?, m)))
-        .min_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, m)| m)
+        .filter(|m| m.landing.is_finite())
+        .min_by(|a, b| a.landing.total_cmp(&b.landing))
 }
 
 /// `angle`, or its opposite, so that the direction points away from the viewer.
@@ -237,7 +226,7 @@ fn score(
 ) -> Option<MirrorPlane> {
     let normal: Vector = search.frame.direction(angle);
     let plane = Plane::through(&(search.frame.origin + normal * offset), &normal)?;
-    let (mut overlap, mut violation) = (0usize, 0usize);
+    let (mut overlap, mut violation, mut moved_far, mut landing) = (0usize, 0usize, 0usize, 0.0);
     let radius2 = search.overlap_radius * search.overlap_radius;
     let n = scored.len().max(1) as Real;
     let most_violating = search.max_violation * n;
@@ -259,14 +248,22 @@ fn score(
             .query(&[q.x, q.y, q.z])
             .nearest_one::<SquaredEuclidean<f64>>()
             .execute();
-        if moved > 2.0 * search.overlap_radius && nearest.distance <= radius2 {
-            overlap += 1;
+        if moved > 2.0 * search.overlap_radius {
+            moved_far += 1;
+            landing += nearest.distance.min(radius2);
+            if nearest.distance <= radius2 {
+                overlap += 1;
+            }
         }
     }
     Some(MirrorPlane {
         plane,
         overlap: overlap as Real / n,
         violation: violation as Real / n,
+        landing: match moved_far {
+            0 => Real::INFINITY,
+            far => landing / far as Real,
+        },
         angle,
         offset,
     })
