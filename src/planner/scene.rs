@@ -265,8 +265,9 @@ fn scene_plan(plan: Plan, mut scene: Option<SceneReport>, workspace: &Workspace)
         }
         let unseen = observed.iter().filter(|o| !**o).count();
         if unseen > 0 {
+            let verb = if unseen == 1 { "lies" } else { "lie" };
             report.warnings.push(format!(
-                "{unseen} of the {} contacts lie on surface the camera did not see",
+                "{unseen} of the {} contacts {verb} on surface no camera saw",
                 observed.len()
             ));
         }
