@@ -8,9 +8,7 @@ mod common;
 
 use graspd::completion::{CompletionKind, CompletionOptions, ObservedView, complete};
 use graspd::geometry::{Plane, Point, SurfaceRays, TriMesh, Vector};
-use graspd::io::read_views_file;
-use graspd::planner::{AnalyzeOptions, Cancel, analyze_shape, analyze_views};
-use graspd::scene::{SceneInput, SceneOptions};
+use graspd::planner::{AnalyzeOptions, Cancel, analyze_shape};
 use rayon::prelude::*;
 use serde_json::Value;
 
@@ -176,22 +174,7 @@ fn every_dev_object_is_completed_to_its_volume_from_one_view_and_from_two() {
 /// robot sends them: the scene's plane, clusters and target found by graspd; an analysis
 /// that fails counts as an infinite error.
 fn pipeline_error(id: &str, names: &[&str], truth: f64) -> f64 {
-    let dir = common::data_dir().join("scenes").join(id);
-    let views: Vec<_> = (names.iter())
-        .flat_map(|n| read_views_file(dir.join(format!("view_{n}.ply")), None).expect("a view"))
-        .collect();
-    let input = SceneInput {
-        views: &views,
-        plane: None,
-        target: None,
-    };
-    let analyzed = analyze_views(
-        &input,
-        &AnalyzeOptions::default(),
-        &SceneOptions::default(),
-        &Cancel::new(),
-    );
-    match analyzed {
+    match common::analyze_dev_scene(id, names).1 {
         Ok(analyzed) => analyzed.analysis.object.volume / truth - 1.0,
         Err(_) => f64::INFINITY,
     }

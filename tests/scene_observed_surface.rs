@@ -5,10 +5,8 @@
 
 mod common;
 
-use graspd::geometry::{Point, SurfaceRays, View, kd_tree};
-use graspd::io::{read_mesh_file, read_views_file};
-use graspd::planner::{AnalyzeOptions, Cancel, analyze_views};
-use graspd::scene::{SceneInput, SceneOptions};
+use graspd::geometry::{Point, SurfaceRays, kd_tree};
+use graspd::io::read_mesh_file;
 use kiddo::SquaredEuclidean;
 use rayon::prelude::*;
 use serde_json::Value;
@@ -26,19 +24,8 @@ fn observed_error(id: &str) -> Option<f64> {
     let dir = common::data_dir().join(format!("scenes/{id}"));
     let truth = read_mesh_file(dir.join("mesh.ply"), None).expect("mesh.ply");
     let rays = SurfaceRays::new(&truth).expect("a mesh with faces");
-    let views: Vec<View> = read_views_file(dir.join("view_a.ply"), None).expect("view a");
-    let input = SceneInput {
-        views: &views,
-        plane: None,
-        target: None,
-    };
-    let analyzed = analyze_views(
-        &input,
-        &AnalyzeOptions::default(),
-        &SceneOptions::default(),
-        &Cancel::new(),
-    )
-    .ok()?;
+    let (views, analyzed) = common::analyze_dev_scene(id, &["a"]);
+    let analyzed = analyzed.ok()?;
     let measured: Vec<Point> = (views[0].cloud.points().iter())
         .filter(|p| p.z > 0.004 && rays.distance(p) < 0.01)
         .copied()

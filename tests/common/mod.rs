@@ -176,3 +176,33 @@ pub fn single_view(mesh: &TriMesh, n: usize, seed: u64) -> PointCloud {
     let normals = order.iter().map(|&i| normals[i]).collect();
     PointCloud::new(points, Some(normals)).unwrap()
 }
+
+/// The views `names` (`"a"`, `"b"`) of the dev scene `id` analysed as a robot sends them:
+/// graspd finds the plane, the clusters and the target; the default options. The views are
+/// returned with the analysis.
+pub fn analyze_dev_scene(
+    id: &str,
+    names: &[&str],
+) -> (
+    Vec<graspd::geometry::View>,
+    Result<graspd::planner::SceneAnalysis, graspd::planner::PlanError>,
+) {
+    let dir = data_dir().join("scenes").join(id);
+    let views: Vec<_> = (names.iter())
+        .flat_map(|n| {
+            graspd::io::read_views_file(dir.join(format!("view_{n}.ply")), None).expect("a view")
+        })
+        .collect();
+    let input = graspd::scene::SceneInput {
+        views: &views,
+        plane: None,
+        target: None,
+    };
+    let analyzed = graspd::planner::analyze_views(
+        &input,
+        &graspd::planner::AnalyzeOptions::default(),
+        &graspd::scene::SceneOptions::default(),
+        &graspd::planner::Cancel::new(),
+    );
+    (views, analyzed)
+}
