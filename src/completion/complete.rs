@@ -1,8 +1,6 @@
 //! The completion of one object from its views: symmetry, else the shadow volume, else the
 //! footprint alone.
 
-use kiddo::SquaredEuclidean;
-
 use super::mirror_plane::{MirrorSearch, mirror_plane};
 use super::point_noise::point_noise;
 use super::range_image::RangeImage;
@@ -12,7 +10,9 @@ use super::surface_smoothing::smooth_surface;
 use super::table_footprint::table_footprint;
 use super::table_frame::TableFrame;
 use super::{Completion, CompletionError, CompletionKind, CompletionOptions, ObservedView};
-use crate::geometry::{Plane, Point, PointCloud, Real, Vector, bounding_box, kd_tree};
+use crate::geometry::{
+    Plane, Point, PointCloud, Real, Vector, bounding_box, kd_tree, nearest_within,
+};
 use crate::reconstruct::FreeSpace;
 
 /// Completes the object the views show on `support` (its normal toward the object).
@@ -136,13 +136,7 @@ pub fn complete(
         }
     }
     let keep = options.keep_spacing * spacing;
-    let far_from_observed = |q: &Point| {
-        let nearest = tree
-            .query(&[q.x, q.y, q.z])
-            .nearest_one::<SquaredEuclidean<f64>>()
-            .execute();
-        nearest.distance > keep * keep
-    };
+    let far_from_observed = |q: &Point| nearest_within(&tree, q, keep * keep).is_none();
     let (completed, kind): (Vec<Point>, CompletionKind) = if let Some(mirror) = &mirror {
         let mirrored = (observed.iter())
             .map(|p| mirror.plane.reflect(p))

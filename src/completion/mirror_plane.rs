@@ -1,12 +1,12 @@
 //! The mirror plane perpendicular to the table that best explains the observed points, scored
 //! by the free space the views saw (Bohg et al. 2011, section III).
 
-use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use kiddo::ImmutableKdTree;
 use rayon::prelude::*;
 
 use super::range_image::RangeImage;
 use super::table_frame::TableFrame;
-use crate::geometry::{Plane, Point, Real, Vector};
+use crate::geometry::{Plane, Point, Real, Vector, nearest_within};
 
 /// What the search needs to know of the points besides their positions.
 #[derive(Debug, Clone, Copy)]
@@ -244,15 +244,14 @@ fn score(
             }
             continue;
         }
-        let nearest = tree
-            .query(&[q.x, q.y, q.z])
-            .nearest_one::<SquaredEuclidean<f64>>()
-            .execute();
         if moved > 2.0 * search.overlap_radius {
             moved_far += 1;
-            landing += nearest.distance.min(radius2);
-            if nearest.distance <= radius2 {
-                overlap += 1;
+            match nearest_within(tree, &q, radius2) {
+                Some(distance2) => {
+                    landing += distance2;
+                    overlap += 1;
+                }
+                None => landing += radius2,
             }
         }
     }

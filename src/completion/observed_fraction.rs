@@ -1,9 +1,8 @@
 //! How much of a mesh was measured: its area near the measured points.
 
-use kiddo::SquaredEuclidean;
 use rayon::prelude::*;
 
-use crate::geometry::{Point, Real, TriMesh, kd_tree};
+use crate::geometry::{Point, Real, TriMesh, kd_tree, nearest_within};
 
 /// Mesh area within `tolerance` of a measured point, over all mesh area (0 for a mesh
 /// without area or no measured points). Each face is judged at four points (its centroid
@@ -23,13 +22,7 @@ pub fn observed_fraction(mesh: &TriMesh, observed: &[Point], tolerance: Real) ->
             let near = [centroid, a, b, c]
                 .iter()
                 .map(|corner| Point::from((centroid.coords + corner.coords) / 2.0))
-                .filter(|q| {
-                    let found = tree
-                        .query(&[q.x, q.y, q.z])
-                        .nearest_one::<SquaredEuclidean<f64>>()
-                        .execute();
-                    found.distance <= limit
-                })
+                .filter(|q| nearest_within(&tree, q, limit).is_some())
                 .count();
             (area * near as Real / 4.0, area)
         })
