@@ -3,7 +3,6 @@
 
 use super::mirror_plane::{MirrorSearch, mirror_plane};
 use super::point_noise::point_noise;
-use super::range_image::RangeImage;
 use super::round_sections::round_section_offset;
 use super::shadow_volume::{BackPlane, shadow_volume};
 use super::surface_smoothing::smooth_surface;
@@ -11,7 +10,7 @@ use super::table_footprint::table_footprint;
 use super::table_frame::TableFrame;
 use super::{Completion, CompletionError, CompletionKind, CompletionOptions, ObservedView};
 use crate::geometry::{
-    Plane, Point, PointCloud, Real, Vector, bounding_box, kd_tree, nearest_within,
+    Plane, Point, PointCloud, RangeImage, Real, Vector, bounding_box, kd_tree, nearest_within,
 };
 use crate::reconstruct::FreeSpace;
 

@@ -4,9 +4,8 @@
 use kiddo::ImmutableKdTree;
 use rayon::prelude::*;
 
-use super::range_image::RangeImage;
 use super::table_frame::TableFrame;
-use crate::geometry::{Plane, Point, Real, Vector, nearest_within};
+use crate::geometry::{Plane, Point, RangeImage, Real, Vector, nearest_within};
 
 /// What the search needs to know of the points besides their positions.
 #[derive(Debug, Clone, Copy)]

@@ -10,7 +10,6 @@ mod mirror_plane;
 mod observed_fraction;
 mod options;
 mod point_noise;
-mod range_image;
 mod round_sections;
 mod shadow_volume;
 mod surface_smoothing;

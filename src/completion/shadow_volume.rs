@@ -1,9 +1,8 @@
 //! The shadow volume of a view: the observed surface extruded along the view rays down to the
 //! table, and (with a back plane) no deeper behind it than the deepest point the view saw.
 
-use super::range_image::RangeImage;
 use super::table_frame::TableFrame;
-use crate::geometry::{Point, Real, Vector};
+use crate::geometry::{Point, RangeImage, Real, Vector};
 
 /// The shadow's far limit: a plane perpendicular to the table, behind the observed points.
 #[derive(Debug, Clone, Copy)]

@@ -1,6 +1,7 @@
 //! The geometry base every stage builds on: validated point clouds, closed triangle meshes,
 //! convex hulls (plain, and widened by the samples' normals), mass properties, the 3-D
-//! Delaunay tetrahedralization and ray and nearest-point queries on a mesh.
+//! Delaunay tetrahedralization, ray and nearest-point queries on a mesh, and a depth view's
+//! range image (what it saw free, occupied or hidden).
 //!
 //! One scalar type for the whole crate: [`Real`] (`f64`), metres.
 
@@ -13,6 +14,7 @@ mod plane;
 mod plane_fit;
 mod point_cloud;
 mod point_spacing;
+mod range_image;
 mod surface_rays;
 mod surface_sample;
 mod tri_mesh;
@@ -27,6 +29,7 @@ pub use plane::Plane;
 pub use plane_fit::{PlaneFit, fit_plane};
 pub use point_cloud::{CloudError, DISCARDED_NORMALS, PointCloud, bounding_box};
 pub use point_spacing::point_spacing;
+pub use range_image::RangeImage;
 pub use surface_rays::{Crossing, SurfaceError, SurfaceRays};
 pub use surface_sample::surface_sample;
 pub use tri_mesh::{MeshTopology, TriMesh};
