@@ -6,6 +6,7 @@
 mod convex_hull_2d;
 mod euclidean_clusters;
 mod footprint_merge;
+mod occlusion_merge;
 mod options;
 mod plane_frame;
 mod real_support;
@@ -16,6 +17,7 @@ mod support_plane;
 pub use convex_hull_2d::{ConvexPolygon, convex_polygon};
 pub use euclidean_clusters::euclidean_clusters;
 pub use footprint_merge::merge_over_footprint;
+pub use occlusion_merge::{OcclusionGap, merge_across_occlusions};
 pub use options::SceneOptions;
 pub use plane_frame::PlaneFrame;
 pub use real_support::{SupportShape, is_real_support};

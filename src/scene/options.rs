@@ -26,6 +26,9 @@ pub struct SceneOptions {
     /// Cluster radius, in point spacings (median nearest-neighbour distance of the points
     /// above the plane). Default 3.
     pub cluster_spacings: Real,
+    /// A cluster this many cluster radii or less from the target joins it when no view saw
+    /// the table between them (an occlusion split one object). Default 4.
+    pub occlusion_gap_radii: Real,
     /// Clusters with fewer points than this are flying pixels and dropped. Default 10.
     pub min_cluster_points: usize,
     /// ... nor fewer than this fraction of the points above the plane. Default 0.005.
@@ -62,6 +65,7 @@ impl Default for SceneOptions {
             band_deviations: 3.0,
             min_band: 0.0005,
             cluster_spacings: 3.0,
+            occlusion_gap_radii: 4.0,
             min_cluster_points: 10,
             min_cluster_fraction: 0.005,
             support_area_ratio: 1.6,

@@ -2,10 +2,11 @@
 //! it removed, the rest clustered, the target chosen and checked against the crop.
 
 use super::{
-    PlaneFrame, SceneError, SceneOptions, SupportFit, convex_polygon, euclidean_clusters,
-    fit_support_plane, is_real_support, merge_over_footprint, refit_support_plane,
+    OcclusionGap, PlaneFrame, SceneError, SceneOptions, SupportFit, convex_polygon,
+    euclidean_clusters, fit_support_plane, is_real_support, merge_across_occlusions,
+    merge_over_footprint, refit_support_plane,
 };
-use crate::geometry::{Plane, Point, Real, Vector, View, bounding_box, point_spacing};
+use crate::geometry::{Plane, Point, RangeImage, Real, Vector, View, bounding_box, point_spacing};
 
 /// What a request says of its scene.
 #[derive(Debug, Clone, Copy, Default)]
@@ -178,6 +179,22 @@ pub fn segment_scene(
     // The pieces over the chosen one's footprint are the same object.
     let frame = PlaneFrame::of(&plane);
     let (object, others) = merge_over_footprint(&points, pieces, chosen, &frame, radius);
+    // And those only an occlusion keeps apart from it.
+    let images: Vec<RangeImage> = (input.views.iter().enumerate())
+        .filter_map(|(v, view)| {
+            let seen: Vec<Point> = (above.iter())
+                .filter(|&&i| view_of[i] == v)
+                .map(|&i| points[i])
+                .collect();
+            RangeImage::new(view.viewpoint?, view.cloud.points(), &seen)
+        })
+        .collect();
+    let gap = OcclusionGap {
+        max_gap: options.occlusion_gap_radii * radius,
+        step: spacing,
+        margin: support.band,
+    };
+    let (object, others) = merge_across_occlusions(&points, object, others, &images, &plane, &gap);
     let first = object[0];
     let mut clusters: Vec<Cluster> = std::iter::once(object)
         .chain(others)
