@@ -170,8 +170,8 @@ fn held(two_views: bool) -> (usize, usize, Vec<String>) {
 }
 
 /// Grasps that hold, at least, from view a alone over the [`SEEDS`]: a floor under what the
-/// pipeline reaches (48 of 90 measured; 46 before one view's mirror plane had its offset
-/// fitted, 43 before the search weighed how far the completion reaches to place a contact,
+/// pipeline reaches (47 of 90 measured; 48 before clusters split by an occlusion joined the
+/// target, 46 before one view's mirror plane had its offset fitted, 43 before the search weighed how far the completion reaches to place a contact,
 /// 42 before the mesh left the cameras' free space outside), far under what issue 25 asks
 /// for (27 of 30). The misses are contacts on completed surface that the completion
 /// got wrong, observed contacts at the object's edges, and grasps whose closure does not
