@@ -179,8 +179,10 @@ pub fn segment_scene(
     // The pieces over the chosen one's footprint are the same object.
     let frame = PlaneFrame::of(&plane);
     let (object, others) = merge_over_footprint(&points, pieces, chosen, &frame, radius);
-    // And those only an occlusion keeps apart from it.
+    // And those only an occlusion keeps apart from it (the views' images are needed only
+    // when there are others).
     let images: Vec<RangeImage> = (input.views.iter().enumerate())
+        .filter(|_| !others.is_empty())
         .filter_map(|(v, view)| {
             let seen: Vec<Point> = (above.iter())
                 .filter(|&&i| view_of[i] == v)
