@@ -222,3 +222,53 @@ fn one_view_of_a_box_observes_about_the_faces_it_sees() {
     let fraction = observed_fraction(&mesh, &object, 0.006);
     assert!(fraction > 0.3 && fraction < 0.55, "fraction {fraction}");
 }
+
+#[test]
+fn a_dense_view_is_completed_from_a_random_subset_of_its_points() {
+    let mesh = cuboid([-0.06, -0.04, 0.0], [0.06, 0.04, 0.06]);
+    let rays = SurfaceRays::new(&mesh).expect("faces");
+    let [pose, _] = poses(&mesh, 4);
+    let view = render(
+        &mesh,
+        CameraPose {
+            pixels: 300,
+            ..pose
+        },
+        9,
+    );
+    let object = object_returns(&view, &rays);
+    let limit = 3_000;
+    assert!(object.len() > 2 * limit, "{} object returns", object.len());
+    let volume = |options: &CompletionOptions| {
+        let completion = complete(&[view_of(&view, &object)], &table(), options).expect("done");
+        let observed = completion.observed.iter().filter(|o| **o).count();
+        let analysis = analyze_shape(
+            &completion.cloud,
+            &AnalyzeOptions::default().for_completion(&completion),
+            &Cancel::new(),
+        )
+        .expect("an analysis");
+        (observed, analysis.object.volume)
+    };
+    let (all, whole) = volume(&CompletionOptions::default());
+    let cut = CompletionOptions {
+        max_view_points: limit,
+        ..CompletionOptions::default()
+    };
+    let (kept, reduced) = volume(&cut);
+    assert!(
+        all > 2 * limit && kept <= limit,
+        "{all} and {kept} observed points"
+    );
+    let truth = 0.12 * 0.08 * 0.06;
+    println!(
+        "{} returns: volume {:+.1} % whole, {:+.1} % from {limit}",
+        object.len(),
+        100.0 * (whole / truth - 1.0),
+        100.0 * (reduced / truth - 1.0)
+    );
+    assert!(
+        (reduced / whole - 1.0).abs() < 0.05,
+        "{whole} and {reduced} m³"
+    );
+}

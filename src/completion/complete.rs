@@ -9,6 +9,7 @@ use super::surface_smoothing::smooth_surface;
 use super::table_footprint::table_footprint;
 use super::table_frame::TableFrame;
 use super::{Completion, CompletionError, CompletionKind, CompletionOptions, ObservedView};
+use crate::cloud::random_reduction;
 use crate::geometry::{
     Plane, Point, PointCloud, RangeImage, Real, Vector, bounding_box, kd_tree, nearest_within,
 };
@@ -32,7 +33,7 @@ pub fn complete(
     if views.is_empty() {
         return Err(CompletionError::NoViews);
     }
-    let per_view: Vec<Vec<Point>> = views
+    let seen: Vec<Vec<Point>> = views
         .iter()
         .map(|view| {
             (view.object.iter())
@@ -40,6 +41,12 @@ pub fn complete(
                 .copied()
                 .collect()
         })
+        .collect();
+    // A dense view is cut to a random subset first, as the analysis cuts a dense cloud: its
+    // noise and spacing are then the subset's, and every later step's cost is bounded. Its
+    // range image keeps every return.
+    let per_view: Vec<Vec<Point>> = (seen.iter())
+        .map(|points| at_most(points, options.max_view_points))
         .collect();
     let raw: Vec<Point> = per_view.iter().flatten().copied().collect();
     if raw.len() < options.min_points.max(4) {
@@ -78,7 +85,7 @@ pub fn complete(
         .fold(Point::origin(), |c, p| c + p.coords / n);
     let frame = TableFrame::new(support, &centroid);
     // One image per view with a viewpoint in front of its points; the views keep their order.
-    let images: Vec<(usize, RangeImage)> = (views.iter().zip(&per_view).enumerate())
+    let images: Vec<(usize, RangeImage)> = (views.iter().zip(&seen).enumerate())
         .filter_map(|(k, (view, object))| {
             let origin = view.viewpoint?;
             let returns = if view.returns.is_empty() {
@@ -193,6 +200,14 @@ pub fn complete(
         spacing,
         free_space,
     })
+}
+
+/// A seeded uniform random subset of at most `max` of `points` (all of them when no more).
+fn at_most(points: &[Point], max: usize) -> Vec<Point> {
+    match PointCloud::new(points.to_vec(), None) {
+        Ok(cloud) if points.len() > max => random_reduction(&cloud, max, 0).points().to_vec(),
+        _ => points.to_vec(),
+    }
 }
 
 /// The points' extent along `direction`.

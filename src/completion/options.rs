@@ -49,6 +49,9 @@ pub struct CompletionOptions {
     pub footprint_spacing: Real,
     /// Fewer object points than this are no object (default 20).
     pub min_points: usize,
+    /// A view's object points beyond this many are cut to a random subset of as many
+    /// (default 10,000, the analysis's own limit).
+    pub max_view_points: usize,
     /// A horizontal section is round when a circle fits its measured points (before
     /// smoothing) within this many noise deviations RMS (default 1.75) …
     pub round_noise: Real,
@@ -81,6 +84,7 @@ impl Default for CompletionOptions {
             footprint_noise: 3.0,
             footprint_spacing: 2.0,
             min_points: 20,
+            max_view_points: 10_000,
             round_noise: 1.75,
             max_round_shift: 0.15,
             shadow_back_plane: true,
