@@ -204,9 +204,12 @@ pub fn complete(
 
 /// A seeded uniform random subset of at most `max` of `points` (all of them when no more).
 fn at_most(points: &[Point], max: usize) -> Vec<Point> {
+    if points.len() <= max {
+        return points.to_vec();
+    }
     match PointCloud::new(points.to_vec(), None) {
-        Ok(cloud) if points.len() > max => random_reduction(&cloud, max, 0).points().to_vec(),
-        _ => points.to_vec(),
+        Ok(cloud) => random_reduction(&cloud, max, 0).points().to_vec(),
+        Err(_) => points.to_vec(),
     }
 }
 
