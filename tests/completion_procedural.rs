@@ -272,3 +272,64 @@ fn a_dense_view_is_completed_from_a_random_subset_of_its_points() {
         "{whole} and {reduced} m³"
     );
 }
+
+/// The completion tells which way its points face (docs/method.md, "Completion of the unseen
+/// side", *Outward hints*): observed points toward the camera, mirrored points the mirror
+/// image of that, the footprint down; against the box's true faces, nearly every told point
+/// faces outward.
+#[test]
+fn the_completion_tells_which_way_a_box_faces() {
+    let (lo, hi) = ([-0.06, -0.04, 0.0], [0.06, 0.04, 0.06]);
+    let mesh = cuboid(lo, hi);
+    let rays = SurfaceRays::new(&mesh).expect("faces");
+    let [pose, _] = poses(&mesh, 2);
+    let view = render(&mesh, pose, 5);
+    let object = object_returns(&view, &rays);
+    let completion = complete(
+        &[view_of(&view, &object)],
+        &table(),
+        &CompletionOptions::default(),
+    )
+    .expect("completed");
+    let hint = completion
+        .outward
+        .as_ref()
+        .expect("a hint, with a viewpoint");
+    // The outward normal of the box's face nearest to p.
+    let face_normal = |p: &Point| {
+        (0..3)
+            .flat_map(|k| [(p[k] - lo[k], -1.0, k), (hi[k] - p[k], 1.0, k)])
+            .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
+            .map(|(_, sign, k)| Vector::ith(k, sign))
+            .expect("six faces")
+    };
+    let (mut told, mut outward) = (0, 0);
+    for (p, &seen) in completion.cloud.points().iter().zip(&completion.observed) {
+        let Some(h) = hint.at(p) else {
+            continue;
+        };
+        if seen {
+            assert!(
+                h.dot(&(view.viewpoint - p)) > 0.0,
+                "{p}: {h} away from the camera"
+            );
+        }
+        if !seen && p.z.abs() < 1e-9 {
+            assert!(
+                h.normalize().dot(&-Vector::z()) > 0.999,
+                "{p}: {h}, not down"
+            );
+        }
+        told += 1;
+        outward += usize::from(h.dot(&face_normal(p)) > 0.0);
+    }
+    assert!(
+        told > completion.cloud.len() / 2,
+        "{told} of {} told",
+        completion.cloud.len()
+    );
+    assert!(
+        outward as Real >= 0.95 * told as Real,
+        "{outward} of {told} face outward"
+    );
+}

@@ -11,6 +11,7 @@ mod given_normals;
 mod interpolate;
 mod layers;
 mod orient;
+mod outward_hint;
 mod quantization;
 mod random_reduction;
 mod smooth;
@@ -22,6 +23,7 @@ pub use given_normals::{Normals, outward_normals};
 pub use interpolate::{InterpolateOptions, interpolate};
 pub use layers::WallOptions;
 pub use orient::{Faces, PointAxes, oriented_normals};
+pub use outward_hint::OutwardHint;
 pub use quantization::{grid_step, is_coarsely_quantized};
 pub use random_reduction::random_reduction;
 pub use smooth::{

@@ -17,6 +17,8 @@
 //! edge or a tip leaves undefined does not carry a flip across. Each connected patch is then
 //! turned outward by a vote of its points against a first mesh of the same cloud: that mesh
 //! is right over most of the surface, and a patch outvotes the few points where it is not.
+//! The points of a patch the votes leave undecided face the way a hint says, where the
+//! cloud's origin gives one ([`OutwardHint`]: a scene's completion).
 //!
 //! In a cloud without noise a point's own face lies on its tangent plane, which tells the
 //! faces of a thin wall apart: the tree does not link across to another face, a point that
@@ -48,6 +50,7 @@ use kiddo::SquaredEuclidean;
 
 use crate::geometry::{Point, PointCloud, Real, TriMesh, Vector, kd_tree};
 
+use super::outward_hint::OutwardHint;
 use super::smooth::PrincipalFrame;
 
 /// Neighbours whose principal frame gives a point's axis (the smoothing's 16).
@@ -92,6 +95,9 @@ const DENSE_WALL_OFFSET: Real = 2.0;
 /// A point's side of a thin wall outweighs the first mesh's vote at it this many times over:
 /// the first mesh is wrong just where the walls are thinner than the sampling.
 const WALL_WEIGHT: Real = 4.0;
+/// A hint within this of perpendicular to a point's axis (|cos|, 80°) tells nothing: a
+/// surface seen at a grazing angle, whose axis the noise turns either way.
+const HINT_MIN_COS: Real = 0.17;
 
 /// What tells the two faces of a thin wall apart, in a cloud without normals.
 #[derive(Debug, Clone, Copy)]
@@ -146,6 +152,9 @@ pub struct PointAxes<'a> {
     wall: Vec<Option<Real>>,
     /// The outward normal of a point on the rim of a thin wall, in a cloud without noise.
     rim: Vec<Option<Vector>>,
+    /// +1 or -1 where a hint tells that the point's axis points outward or inward
+    /// ([`PointAxes::hinted`]).
+    hint: Vec<Option<Real>>,
 }
 
 impl<'a> PointAxes<'a> {
@@ -219,7 +228,22 @@ impl<'a> PointAxes<'a> {
             links,
             wall,
             rim,
+            hint: vec![None; points.len()],
         }
+    }
+
+    /// The same axes, told by `hint` which way they face where it knows and is not
+    /// perpendicular to them ([`HINT_MIN_COS`]): a point of a patch the votes leave
+    /// undecided then faces that way.
+    pub fn hinted(mut self, hint: &OutwardHint) -> Self {
+        self.hint = (self.points.iter().zip(&self.axes))
+            .map(|(p, axis)| {
+                let outward = hint.at(p)?.try_normalize(1e-12)?;
+                let cos = axis.dot(&outward);
+                (cos.abs() >= HINT_MIN_COS).then_some(cos.signum())
+            })
+            .collect();
+        self
     }
 
     /// The normals oriented outward by `mesh` (see [`oriented_normals`]).
@@ -232,6 +256,7 @@ impl<'a> PointAxes<'a> {
             links,
             wall,
             rim,
+            hint,
         } = self;
         let (points, faces) = (*points, *faces);
         let given = |i: usize| smoothed_face(faces, i);
@@ -243,7 +268,9 @@ impl<'a> PointAxes<'a> {
             }
         }
         // Each point's evidence for its axis pointing outward: the first mesh's vote and,
-        // weighted, its side of a thin wall.
+        // weighted, its side of a thin wall. The hints do not vote: weighed above the votes
+        // (4 times over), they made a scene's one-view grasps hold less often (docs/method.md,
+        // section "Completion of the unseen side", *Outward hints*).
         let evidence: Vec<Real> = (0..points.len())
             .map(|i| vote[i] + WALL_WEIGHT * wall[i].unwrap_or(0.0))
             .collect();
@@ -289,10 +316,11 @@ impl<'a> PointAxes<'a> {
             let (net, cast) = ballots[patch_of[i]];
             *n = match net.abs() > 0.0 && net.abs() >= MIN_MAJORITY * cast {
                 true => *n * net.signum(),
-                // A point of an undecided patch on one side of a thin wall faces away from the
-                // other side, where the first mesh agrees.
-                false => match wall[i] {
-                    Some(side) if side * vote[i] > 0.0 => axes[i] * side,
+                // A point of an undecided patch faces the way its hint tells, else on one side
+                // of a thin wall away from the other side, where the first mesh agrees.
+                false => match (hint[i], wall[i]) {
+                    (Some(side), _) => axes[i] * side,
+                    (None, Some(side)) if side * vote[i] > 0.0 => axes[i] * side,
                     _ => Vector::zeros(),
                 },
             };
@@ -501,6 +529,19 @@ mod tests {
         }
         let turned = oriented_normals(cloud, &inverted, &first.vertex_source, faces);
         assert!(normals.iter().zip(&turned).all(|(a, b)| *a == -*b));
+
+        // Where no mesh votes, a hint decides: told by a camera at (0, 0, 5) which way the
+        // cap above z = 0.5 faces, the cap's normals face outward, and the others get none.
+        let camera = Point::new(0.0, 0.0, 5.0);
+        let hint = OutwardHint::new(move |p| (p.z > 0.5).then(|| camera - p));
+        let hinted = PointAxes::new(cloud, faces).hinted(&hint);
+        let normals = hinted.oriented(&first.mesh, &[]);
+        for (p, n) in cloud.points().iter().zip(&normals) {
+            match p.z > 0.5 {
+                true => assert!(n.dot(&p.coords) > 0.0, "{p}: {n}"),
+                false => assert_eq!(*n, Vector::zeros()),
+            }
+        }
     }
 
     #[test]

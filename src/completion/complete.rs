@@ -1,6 +1,10 @@
 //! The completion of one object from its views: symmetry, else the shadow volume, else the
 //! footprint alone.
 
+use std::num::NonZero;
+
+use kiddo::SquaredEuclidean;
+
 use super::mirror_plane::{MirrorSearch, mirror_plane};
 use super::point_noise::point_noise;
 use super::round_sections::round_section_offset;
@@ -9,7 +13,7 @@ use super::surface_smoothing::smooth_surface;
 use super::table_footprint::table_footprint;
 use super::table_frame::TableFrame;
 use super::{Completion, CompletionError, CompletionKind, CompletionOptions, ObservedView};
-use crate::cloud::random_reduction;
+use crate::cloud::{OutwardHint, random_reduction};
 use crate::geometry::{
     Plane, Point, PointCloud, RangeImage, Real, Vector, bounding_box, kd_tree, nearest_within,
 };
@@ -70,9 +74,14 @@ pub fn complete(
     // Each view's depth noise averaged out on its own (two views of a thin wall see its two
     // sides), and its flying pixels dropped.
     let outlier = options.outlier_noise * noise + spacing;
-    let observed: Vec<Point> = (per_view.iter())
-        .flat_map(|view| smooth_surface(view, options.smoothing_neighbours, outlier).points)
-        .collect();
+    // Each observed point faces the camera that saw it: its outward hint.
+    let (observed, observed_outward): (Vec<Point>, Vec<Option<Vector>>) =
+        (per_view.iter().zip(views))
+            .flat_map(|(points, view)| {
+                let smoothed = smooth_surface(points, options.smoothing_neighbours, outlier);
+                (smoothed.points.into_iter()).map(move |p| (p, view.viewpoint.map(|v| v - p)))
+            })
+            .unzip();
     if observed.len() < options.min_points.max(4) {
         return Err(CompletionError::TooFewPoints {
             found: observed.len(),
@@ -143,36 +152,42 @@ pub fn complete(
     }
     let keep = options.keep_spacing * spacing;
     let far_from_observed = |q: &Point| nearest_within(&tree, q, keep * keep).is_none();
-    let (completed, kind): (Vec<Point>, CompletionKind) = if let Some(mirror) = &mirror {
-        let mirrored = (observed.iter())
-            .map(|p| mirror.plane.reflect(p))
-            .filter(|q| !seen_free(q) && far_from_observed(q))
-            .collect();
-        (mirrored, CompletionKind::Symmetry)
-    } else if let ([(k, image)], 1) = (images.as_slice(), contributing) {
-        // One view leaves the whole far side unseen, and its shadow volume bounds it.
-        // Several views leave gaps that the mesh closes better alone: their shadows, carved
-        // by each other, made up most of the cloud and swelled it (docs/method.md).
-        let (lo, hi) = bounding_box(&observed);
-        let max_length = 2.0 * (hi - lo).norm();
-        let back = options
-            .shadow_back_plane
-            .then(|| back_plane(&observed, &frame, &centroid, &image.origin, spacing));
-        let shadows = shadow_volume(
-            &per_view[*k],
-            image,
-            &frame,
-            spacing,
-            max_length,
-            back.as_ref(),
-        )
-        .into_iter()
-        .filter(|q| far_from_observed(q))
-        .collect();
-        (shadows, CompletionKind::Extrusion)
-    } else {
-        (Vec::new(), CompletionKind::None)
-    };
+    // A mirrored point faces the mirror image of its source's way; a shadow is not told.
+    let (completed, completed_outward, kind): (Vec<Point>, Vec<Option<Vector>>, _) =
+        if let Some(mirror) = &mirror {
+            let (mirrored, outward) = (observed.iter().zip(&observed_outward))
+                .map(|(p, outward)| {
+                    let reflected = outward.map(|v| mirror.plane.reflect_vector(&v));
+                    (mirror.plane.reflect(p), reflected)
+                })
+                .filter(|(q, _)| !seen_free(q) && far_from_observed(q))
+                .unzip();
+            (mirrored, outward, CompletionKind::Symmetry)
+        } else if let ([(k, image)], 1) = (images.as_slice(), contributing) {
+            // One view leaves the whole far side unseen, and its shadow volume bounds it.
+            // Several views leave gaps that the mesh closes better alone: their shadows, carved
+            // by each other, made up most of the cloud and swelled it (docs/method.md).
+            let (lo, hi) = bounding_box(&observed);
+            let max_length = 2.0 * (hi - lo).norm();
+            let back = options
+                .shadow_back_plane
+                .then(|| back_plane(&observed, &frame, &centroid, &image.origin, spacing));
+            let shadows = shadow_volume(
+                &per_view[*k],
+                image,
+                &frame,
+                spacing,
+                max_length,
+                back.as_ref(),
+            )
+            .into_iter()
+            .filter(|q| far_from_observed(q))
+            .collect::<Vec<_>>();
+            let outward = vec![None; shadows.len()];
+            (shadows, outward, CompletionKind::Extrusion)
+        } else {
+            (Vec::new(), Vec::new(), CompletionKind::None)
+        };
     let kind = if contributing > 1 {
         CompletionKind::Views
     } else {
@@ -186,6 +201,11 @@ pub fn complete(
     points.extend(footprint);
     let mut is_observed = vec![true; measured_len];
     is_observed.resize(points.len(), false);
+    // The footprint faces the table.
+    let mut outward = observed_outward;
+    outward.extend(completed_outward);
+    outward.resize(points.len(), Some(-frame.normal));
+    let outward = outward_hint(&points, outward, 2.0 * spacing + 3.0 * noise);
     let cloud = PointCloud::new(points, None).map_err(|_| CompletionError::TooFewPoints {
         found: 0,
         needed: options.min_points,
@@ -199,7 +219,33 @@ pub fn complete(
         noise,
         spacing,
         free_space,
+        outward,
     })
+}
+
+/// The hint that a point near one of `points` (within `reach`) faces the way that point's
+/// `outward` tells; none when no point's does.
+fn outward_hint(
+    points: &[Point],
+    outward: Vec<Option<Vector>>,
+    reach: Real,
+) -> Option<OutwardHint> {
+    if outward.iter().all(Option::is_none) {
+        return None;
+    }
+    let tree = kd_tree(points);
+    let reach2 = reach * reach;
+    Some(OutwardHint::new(move |p| {
+        let nearest = tree
+            .query(&[p.x, p.y, p.z])
+            .nearest_n::<SquaredEuclidean<Real>>(NonZero::<usize>::MIN)
+            .within::<SquaredEuclidean<Real>>(reach2)
+            .execute();
+        outward
+            .get(nearest.first()?.item as usize)
+            .copied()
+            .flatten()
+    }))
 }
 
 /// A seeded uniform random subset of at most `max` of `points` (all of them when no more).

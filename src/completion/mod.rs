@@ -22,6 +22,7 @@ pub use observed_fraction::observed_fraction;
 pub use options::CompletionOptions;
 pub use point_noise::{PointNoise, point_noise};
 
+use crate::cloud::OutwardHint;
 use crate::geometry::{Plane, Point, PointCloud, Real};
 use crate::reconstruct::FreeSpace;
 
@@ -75,4 +76,8 @@ pub struct Completion {
     /// The space the views with a viewpoint saw empty (through it by more than the free
     /// margin), for the mesh to leave outside; none without a viewpoint.
     pub free_space: Option<FreeSpace>,
+    /// Which way the surface faces near each point where the completion tells: an observed
+    /// point toward its camera, a mirrored one the mirror image of that, the footprint down;
+    /// none when no view had a viewpoint.
+    pub outward: Option<OutwardHint>,
 }

@@ -61,6 +61,11 @@ impl Plane {
         p - self.normal * (2.0 * self.signed_distance(p))
     }
 
+    /// The mirror image of the direction `v` in the plane.
+    pub fn reflect_vector(&self, v: &Vector) -> Vector {
+        v - self.normal * (2.0 * self.normal.dot(v))
+    }
+
     /// The plane moved by `distance` along its normal; `None` when `distance` is not finite.
     pub fn shifted(&self, distance: Real) -> Option<Self> {
         distance.is_finite().then_some(Self {

@@ -5,10 +5,11 @@ use serde::Serialize;
 
 use super::{Cancel, PlanError, Timings};
 use crate::cloud::{
-    DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, Normals, PointAxes, SmoothOptions,
-    Smoothed, THIN_WALL_QUERIES, THIN_WALL_REACH, THIN_WALL_WARNING, decimate, decimation,
-    decimation_radius, denoise, interpolate, is_coarsely_quantized, is_noisy, long_face_vertices,
-    outward_normals, random_reduction, smooth, smooth_at_spacing, thin_wall_fraction,
+    DecimateOptions, DenoiseOptions, Faces, InterpolateOptions, Normals, OutwardHint, PointAxes,
+    SmoothOptions, Smoothed, THIN_WALL_QUERIES, THIN_WALL_REACH, THIN_WALL_WARNING, decimate,
+    decimation, decimation_radius, denoise, interpolate, is_coarsely_quantized, is_noisy,
+    long_face_vertices, outward_normals, random_reduction, smooth, smooth_at_spacing,
+    thin_wall_fraction,
 };
 use crate::completion::Completion;
 use crate::descriptor::{Descriptor, DescriptorOptions, describe};
@@ -44,6 +45,9 @@ pub struct AnalyzeOptions {
     pub segment: SegmentOptions,
     /// Compute the shape descriptor with these options (default: not computed).
     pub descriptor: Option<DescriptorOptions>,
+    /// Which way the surface faces where the cloud's origin tells, for the orientation of
+    /// estimated normals (default: none; a scene's completion gives one).
+    pub outward: Option<OutwardHint>,
 }
 
 impl Default for AnalyzeOptions {
@@ -61,6 +65,7 @@ impl Default for AnalyzeOptions {
             hull: NormalHullOptions::default(),
             segment: SegmentOptions::default(),
             descriptor: None,
+            outward: None,
         }
     }
 }
@@ -68,13 +73,15 @@ impl Default for AnalyzeOptions {
 impl AnalyzeOptions {
     /// These options for the cloud of `completion`, a scene's: its mesh spans what no camera
     /// saw, and the scene's observed fraction says how much, so its unsupported faces are
-    /// reported, not refused; its normals are no measure of thin walls; and what the cameras
-    /// saw empty stays outside it.
+    /// reported, not refused; its normals are no measure of thin walls; what the cameras
+    /// saw empty stays outside it; and its estimated normals face the way the completion
+    /// tells.
     pub fn for_completion(&self, completion: &Completion) -> Self {
         let mut options = self.clone();
         options.reconstruct.max_unsupported_area = 1.0;
         options.reconstruct.thin_solids = false;
         options.reconstruct.free_space = completion.free_space.clone();
+        options.outward = completion.outward.clone();
         options
     }
 }
@@ -374,7 +381,13 @@ fn build_mesh(
         let faces = faces(&measured, noisy);
         let Guided {
             mesh: rough, guide, ..
-        } = guided_mesh(&measured.cloud, faces, &rough_options, timings)?;
+        } = guided_mesh(
+            &measured.cloud,
+            faces,
+            &rough_options,
+            options.outward.as_ref(),
+            timings,
+        )?;
         cancel.check()?;
         let dense = timings.time("interpolate", || {
             // The rough mesh's vertices are measured points: their own normals (measured or
@@ -432,7 +445,13 @@ fn build_mesh(
         mesh: mut built,
         mut guide,
         tetrahedra,
-    } = guided_mesh(&samples.cloud, faces, &mesh_options, timings)?;
+    } = guided_mesh(
+        &samples.cloud,
+        faces,
+        &mesh_options,
+        options.outward.as_ref(),
+        timings,
+    )?;
     let noise = samples.noise;
     let samples = samples.cloud;
     // Paper II-A: points that only long faces reach are residual noise; drop them and re-close.
@@ -549,7 +568,8 @@ struct Guided {
 }
 
 /// `cloud`'s mesh and its guide: the mesh guided by the cloud's normals when it has them;
-/// else a first mesh, normals estimated and oriented by it (zero where they could not be, see
+/// else a first mesh, normals estimated and oriented by it and by the `outward` hint (zero
+/// where they could not be, see
 /// [`oriented_normals`](crate::cloud::oriented_normals)), and the same tetrahedra labelled
 /// again, guided by them, unless every normal was oriented and agrees with the first mesh,
 /// which is then kept (a densely smoothed noisy cloud's normals are then oriented again by the
@@ -558,6 +578,7 @@ fn guided_mesh(
     cloud: &PointCloud,
     faces: Faces,
     options: &ReconstructOptions,
+    outward: Option<&OutwardHint>,
     timings: &mut Timings,
 ) -> Result<Guided, PlanError> {
     if let Some(normals) = cloud.normals() {
@@ -574,7 +595,13 @@ fn guided_mesh(
     let (first, axes) = timings.time("mesh", || {
         rayon::join(
             || tetrahedra.surface(None, &first_options),
-            || PointAxes::new(cloud, faces),
+            || {
+                let axes = PointAxes::new(cloud, faces);
+                match outward {
+                    Some(hint) => axes.hinted(hint),
+                    None => axes,
+                }
+            },
         )
     });
     let first = first?;
