@@ -181,11 +181,11 @@ fn pipeline_error(id: &str, names: &[&str], truth: f64) -> f64 {
 }
 
 /// Through the whole pipeline the volumes are worse than with the fixture's isolation: the
-/// segmentation drops the object's lowest returns with the table's band (3–4 mm on the dev
-/// views, against the fixture's 2 mm), and with them the low points that outline the
-/// footprint; and a grazing lower side (a torus's, a duck's) splits off or goes unseen. A
-/// regression guard at the level measured (25 Dec: medians 17.4 % from one view and 9.4 %
-/// from two).
+/// segmentation drops the object's returns in the lower half of the table's band (1.5–2 mm
+/// on the dev views, as the fixture drops those below 2 mm), and with them some of the low
+/// points that outline the footprint; and a grazing lower side (a torus's, a duck's) splits
+/// off or goes unseen. A regression guard at the level measured (25 Dec: medians 16.3 % from
+/// one view and 8.9 % from two; 17.4 % and 9.4 % while the whole band was the table's).
 #[test]
 fn dev_objects_analysed_as_scenes_keep_their_volume_as_well_as_measured() {
     let index = scenes_index();
@@ -212,7 +212,7 @@ fn dev_objects_analysed_as_scenes_keep_their_volume_as_well_as_measured() {
         100.0 * median_two
     );
     assert!(
-        median_one <= 0.19,
+        median_one <= 0.18,
         "one view: median {:.1} %",
         100.0 * median_one
     );

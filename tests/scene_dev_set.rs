@@ -15,9 +15,9 @@ use serde_json::Value;
 /// about 1.5 mm there), the table's when it lies this close to z = 0 and farther from the mesh.
 const NEAR: f64 = 0.004;
 
-/// The least fraction of the object's returns every target holds, under the 0.8588 measured
-/// on the dev scenes (traffic cone b).
-const OBJECT_KEPT_FLOOR: f64 = 0.85;
+/// The least fraction of the object's returns every target holds, under the 0.9174 measured
+/// on the dev scenes (diff carrier b).
+const OBJECT_KEPT_FLOOR: f64 = 0.9;
 
 fn scene_index() -> Value {
     let text = std::fs::read_to_string(common::data_dir().join("scenes/index.json")).unwrap();
@@ -132,8 +132,8 @@ fn every_dev_scene_gives_its_table_and_its_object() {
             r.offset_mm
         );
         assert!(
-            // Issue 25 asks 0.98; 5 of the 60 views fall short (worst traffic cone b, 0.86:
-            // its lowest points are in the plane's band).
+            // Issue 25 asks 0.98; 4 of the 60 views fall short (worst diff carrier b, 0.92:
+            // small pieces farther than the occlusion merge reaches).
             r.object_kept >= OBJECT_KEPT_FLOOR,
             "{name}: target holds {:.4} of the object",
             r.object_kept

@@ -6,6 +6,7 @@
 mod convex_hull_2d;
 mod euclidean_clusters;
 mod footprint_merge;
+mod low_returns;
 mod occlusion_merge;
 mod options;
 mod plane_frame;
@@ -17,6 +18,7 @@ mod support_plane;
 pub use convex_hull_2d::{ConvexPolygon, convex_polygon};
 pub use euclidean_clusters::euclidean_clusters;
 pub use footprint_merge::merge_over_footprint;
+pub use low_returns::join_low_returns;
 pub use occlusion_merge::{OcclusionGap, merge_across_occlusions};
 pub use options::SceneOptions;
 pub use plane_frame::PlaneFrame;

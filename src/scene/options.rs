@@ -29,6 +29,9 @@ pub struct SceneOptions {
     /// A cluster this many cluster radii or less from the target joins it when no view saw
     /// the table between them (an occlusion split one object). Default 4.
     pub occlusion_gap_radii: Real,
+    /// Returns higher over the plane than this fraction of its band, within a cluster
+    /// radius of the target, are the target's (its bottom rim). Default 0.5.
+    pub low_return_band: Real,
     /// Clusters with fewer points than this are flying pixels and dropped. Default 10.
     pub min_cluster_points: usize,
     /// ... nor fewer than this fraction of the points above the plane. Default 0.005.
@@ -66,6 +69,7 @@ impl Default for SceneOptions {
             min_band: 0.0005,
             cluster_spacings: 3.0,
             occlusion_gap_radii: 4.0,
+            low_return_band: 0.5,
             min_cluster_points: 10,
             min_cluster_fraction: 0.005,
             support_area_ratio: 1.6,

@@ -3,8 +3,8 @@
 
 use super::{
     OcclusionGap, PlaneFrame, SceneError, SceneOptions, SupportFit, convex_polygon,
-    euclidean_clusters, fit_support_plane, is_real_support, merge_across_occlusions,
-    merge_over_footprint, refit_support_plane,
+    euclidean_clusters, fit_support_plane, is_real_support, join_low_returns,
+    merge_across_occlusions, merge_over_footprint, refit_support_plane,
 };
 use crate::geometry::{Plane, Point, RangeImage, Real, Vector, View, bounding_box, point_spacing};
 
@@ -197,6 +197,9 @@ pub fn segment_scene(
         margin: support.band,
     };
     let (object, others) = merge_across_occlusions(&points, object, others, &images, &plane, &gap);
+    // And its lowest returns, which the band took for the table's.
+    let low = options.low_return_band * support.band;
+    let object = join_low_returns(&points, object, &plane, (low, support.band), radius);
     let first = object[0];
     let mut clusters: Vec<Cluster> = std::iter::once(object)
         .chain(others)
