@@ -1,6 +1,6 @@
 //! Coordinates on the support plane: two axes in it and the height above it.
 
-use crate::geometry::{Plane, Point, Real, Vector};
+use crate::geometry::{Plane, Point, Real, Vector, perpendicular};
 
 /// An orthonormal frame whose third axis is the support plane's normal (toward the object)
 /// and whose origin lies on the plane.
@@ -16,12 +16,7 @@ impl TableFrame {
     /// The frame of `support` with its origin below `centre`.
     pub fn new(support: &Plane, centre: &Point) -> Self {
         let normal = support.normal();
-        let helper = if normal.x.abs() < 0.9 {
-            Vector::x()
-        } else {
-            Vector::y()
-        };
-        let u = normal.cross(&helper).normalize();
+        let u = perpendicular(&normal);
         let v = normal.cross(&u);
         Self {
             origin: support.project(centre),

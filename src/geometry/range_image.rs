@@ -4,7 +4,7 @@
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 
-use crate::geometry::{Point, Real, Vector};
+use crate::geometry::{Point, Real, Vector, perpendicular};
 
 /// What the nearest return of a bin is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -45,12 +45,7 @@ impl RangeImage {
             c + (p - origin) / object.len() as Real
         });
         let axis = centroid.try_normalize(1e-12)?;
-        let helper = if axis.x.abs() < 0.9 {
-            Vector::x()
-        } else {
-            Vector::y()
-        };
-        let e1 = axis.cross(&helper).normalize();
+        let e1 = perpendicular(&axis);
         let e2 = axis.cross(&e1);
         let mut image = Self {
             origin,

@@ -40,7 +40,7 @@ use super::contact::Contact;
 use super::grasp_plan::HandConfig;
 use super::options::HandKind;
 use crate::geometry::{Crossing, SurfaceRays};
-use crate::geometry::{Point, Real, Vector};
+use crate::geometry::{Point, Real, Vector, perpendicular};
 
 /// Aw: palm centre to a finger's base (spread) axis, metres (BH8 manual, D-H table).
 /// Agrees: bh282.urdf.xacro puts `bh_j11_joint`/`bh_j21_joint` at x = ∓0.025 m; OpenRAVE
@@ -99,7 +99,7 @@ pub fn hand_solids(pose: &BarrettPose, contacts: &[Contact; 3]) -> HandSolids {
         let rel = tip - palm;
         let radial = (rel - z * rel.dot(&z))
             .try_normalize(1e-12)
-            .unwrap_or_else(|| any_perpendicular(&z));
+            .unwrap_or_else(|| perpendicular(&z));
         let knuckle = palm + radial * (AW + A1);
         // Planar coordinates (along radial, along z) of the tip relative to the knuckle.
         let to_tip = tip - knuckle;
@@ -127,15 +127,6 @@ pub fn hand_solids(pose: &BarrettPose, contacts: &[Contact; 3]) -> HandSolids {
         fingers,
         reachable,
     }
-}
-
-fn any_perpendicular(z: &Vector) -> Vector {
-    let a = if z.x.abs() < 0.9 {
-        Vector::x()
-    } else {
-        Vector::y()
-    };
-    z.cross(&a).normalize()
 }
 
 fn pv(p: &Point) -> PVector {

@@ -34,7 +34,7 @@ use super::jaw_boxes::{HandFrame, jaw_boxes};
 use super::jaw_geometry::JawGeometry;
 use super::options::HandKind;
 use crate::geometry::{Crossing, SurfaceRays};
-use crate::geometry::{Point, Real, Vector};
+use crate::geometry::{Point, Real, Vector, perpendicular};
 
 /// Approach directions tried about the closing axis: 0, ±1, ±2, ±3, ±4 steps (to ±90°).
 pub const APPROACHES: usize = 9;
@@ -68,7 +68,7 @@ pub fn parallel_config(
     let outward = mid - center_of_mass;
     let base = (outward - y * outward.dot(&y))
         .try_normalize(1e-12)
-        .unwrap_or_else(|| any_perpendicular(&y));
+        .unwrap_or_else(|| perpendicular(&y));
     let offsets = pad_offsets(jaw);
     let mut first = None;
     for k in approach_order() {
@@ -123,15 +123,6 @@ fn approach_order() -> impl Iterator<Item = i32> {
         let step = (i + 1) / 2;
         if i % 2 == 1 { step } else { -step }
     })
-}
-
-fn any_perpendicular(v: &Vector) -> Vector {
-    let a = if v.x.abs() < 0.9 {
-        Vector::x()
-    } else {
-        Vector::y()
-    };
-    v.cross(&a).normalize()
 }
 
 /// The hand frame with the contacts `offset` (across, along the approach) from the pads'
