@@ -45,8 +45,9 @@ pub struct AnalyzeOptions {
     pub segment: SegmentOptions,
     /// Compute the shape descriptor with these options (default: not computed).
     pub descriptor: Option<DescriptorOptions>,
-    /// Which way the surface faces where the cloud's origin tells, for the orientation of
-    /// estimated normals (default: none; a scene's completion gives one).
+    /// Which way the surface faces where the cloud's origin tells, for the estimated
+    /// normals the first mesh leaves undecided (default: none; a scene's completion gives
+    /// one).
     pub outward: Option<OutwardHint>,
 }
 
@@ -74,8 +75,8 @@ impl AnalyzeOptions {
     /// These options for the cloud of `completion`, a scene's: its mesh spans what no camera
     /// saw, and the scene's observed fraction says how much, so its unsupported faces are
     /// reported, not refused; its normals are no measure of thin walls; what the cameras
-    /// saw empty stays outside it; and its estimated normals face the way the completion
-    /// tells.
+    /// saw empty stays outside it; and its estimated normals that the first mesh leaves
+    /// undecided face the way the completion tells.
     pub fn for_completion(&self, completion: &Completion) -> Self {
         let mut options = self.clone();
         options.reconstruct.max_unsupported_area = 1.0;
