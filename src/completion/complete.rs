@@ -1,10 +1,6 @@
 //! The completion of one object from its views: symmetry, else the shadow volume, else the
 //! footprint alone.
 
-use std::num::NonZero;
-
-use kiddo::SquaredEuclidean;
-
 use super::mirror_plane::{MirrorSearch, mirror_plane};
 use super::point_noise::point_noise;
 use super::round_sections::round_section_offset;
@@ -15,7 +11,8 @@ use super::table_frame::TableFrame;
 use super::{Completion, CompletionError, CompletionKind, CompletionOptions, ObservedView};
 use crate::cloud::{OutwardHint, random_reduction};
 use crate::geometry::{
-    Plane, Point, PointCloud, RangeImage, Real, Vector, bounding_box, kd_tree, nearest_within,
+    Plane, Point, PointCloud, RangeImage, Real, Vector, bounding_box, kd_tree, nearest_item_within,
+    nearest_within,
 };
 use crate::reconstruct::FreeSpace;
 
@@ -236,15 +233,8 @@ fn outward_hint(
     let tree = kd_tree(points);
     let reach2 = reach * reach;
     Some(OutwardHint::new(move |p| {
-        let nearest = tree
-            .query(&[p.x, p.y, p.z])
-            .nearest_n::<SquaredEuclidean<Real>>(NonZero::<usize>::MIN)
-            .within::<SquaredEuclidean<Real>>(reach2)
-            .execute();
-        outward
-            .get(nearest.first()?.item as usize)
-            .copied()
-            .flatten()
+        let (nearest, _) = nearest_item_within(&tree, p, reach2)?;
+        outward.get(nearest).copied().flatten()
     }))
 }
 

@@ -77,7 +77,7 @@ pub struct Completion {
     /// margin), for the mesh to leave outside; none without a viewpoint.
     pub free_space: Option<FreeSpace>,
     /// Which way the surface faces near each point where the completion tells: an observed
-    /// point toward its camera, a mirrored one the mirror image of that, the footprint down;
-    /// none when no view had a viewpoint.
+    /// point toward its camera (when its view has a viewpoint), a mirrored one the mirror
+    /// image of that, the footprint down; none when nothing is told.
     pub outward: Option<OutwardHint>,
 }

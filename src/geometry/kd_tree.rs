@@ -18,12 +18,22 @@ pub fn kd_tree(points: &[Point]) -> ImmutableKdTree<f64, 3> {
 /// `radius2` (a squared distance) of it, else `None`. Bounded by the radius, the search
 /// prunes what an unbounded nearest-point query visits far from the cloud.
 pub fn nearest_within(tree: &ImmutableKdTree<f64, 3>, q: &Point, radius2: Real) -> Option<Real> {
+    nearest_item_within(tree, q, radius2).map(|(_, distance)| distance)
+}
+
+/// The index of the nearest point of `tree` to `q` and its squared distance, when one lies
+/// within `radius2` (a squared distance) of it, else `None` (see [`nearest_within`]).
+pub fn nearest_item_within(
+    tree: &ImmutableKdTree<f64, 3>,
+    q: &Point,
+    radius2: Real,
+) -> Option<(usize, Real)> {
     tree.query(&[q.x, q.y, q.z])
         .nearest_n::<SquaredEuclidean<f64>>(NonZero::<usize>::MIN)
         .within::<SquaredEuclidean<f64>>(radius2)
         .execute()
         .first()
-        .map(|found| found.distance)
+        .map(|found| (found.item as usize, found.distance))
 }
 
 #[cfg(test)]

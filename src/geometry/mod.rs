@@ -23,7 +23,7 @@ mod view;
 
 pub use convex_hull::{HullError, convex_hull, convex_hull_with_sources};
 pub use delaunay3::{Delaunay3, DelaunayError, NO_TET, Tet};
-pub use kd_tree::{kd_tree, nearest_within};
+pub use kd_tree::{kd_tree, nearest_item_within, nearest_within};
 pub use mass_properties::{MassProperties, principal_axes};
 pub use normal_hull::{NormalHullOptions, normal_hull};
 pub use perpendicular::perpendicular;
